@@ -1,1 +1,36 @@
-//! engine
+//! # sph — the engine of meniscus
+//!
+//! Multiphase smoothed particle hydrodynamics in 2-D and 3-D, f64: the equations of the
+//! lecture "Two Phase Flow and Heat Transfer — SPH" and of the LAMMPS fork
+//! lammps-sph-multiphase (density summation, colour gradient, surface stress, Tait and
+//! ideal-gas pressure, Morris and artificial viscosity, heat conduction), with a velocity
+//! Verlet integrator and the fixes of the reference.
+//!
+//! The engine knows nothing of scripts, files or terminals: a caller builds a
+//! [`Simulation`], gives it particles, a [`ForceField`] and fixes, and drives it with
+//! [`Simulation::run`], observing it through [`Hooks`].
+
+pub mod domain;
+pub mod error;
+pub mod fixes;
+pub mod forcefield;
+pub mod groups;
+pub mod halo;
+pub mod kernel;
+pub mod lattice;
+pub mod neighbors;
+pub mod particles;
+pub mod physics;
+pub mod region;
+pub mod simulation;
+pub mod timestep;
+
+pub use domain::{Boundary, Domain};
+pub use error::{Result, SphError};
+pub use fixes::{FieldId, Fix, MesoQuantity, NamedFix, RegionSel, Value};
+pub use forcefield::{Coeff, ForceField, StyleEntry};
+pub use glam::DVec3;
+pub use kernel::{Kernel, KernelFn};
+pub use particles::{ParticleInit, Particles};
+pub use physics::{Clamp, StyleKind};
+pub use simulation::{Control, Hooks, NoHooks, Simulation, View};

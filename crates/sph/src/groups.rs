@@ -1,0 +1,64 @@
+//! Named groups as bits of the per-particle mask (LAMMPS `group`).
+
+use crate::error::{Result, SphError};
+
+/// Up to 32 named groups; group `all` is bit 0 and always exists.
+#[derive(Clone, Debug)]
+pub struct Groups {
+    names: Vec<String>,
+}
+
+impl Default for Groups {
+    fn default() -> Self {
+        Self {
+            names: vec!["all".to_string()],
+        }
+    }
+}
+
+impl Groups {
+    /// The bit mask of group `name`, if it exists.
+    pub fn mask(&self, name: &str) -> Option<u32> {
+        self.names.iter().position(|n| n == name).map(|k| 1u32 << k)
+    }
+
+    /// The mask of `name`, creating the group if needed.
+    pub fn find_or_create(&mut self, name: &str) -> Result<u32> {
+        if let Some(m) = self.mask(name) {
+            return Ok(m);
+        }
+        if let Some(k) = self.names.iter().position(|n| n.is_empty()) {
+            self.names[k] = name.to_string();
+            return Ok(1 << k);
+        }
+        if self.names.len() >= 32 {
+            return Err(SphError::Setup(format!(
+                "cannot create group '{name}': 32 groups exist already"
+            )));
+        }
+        self.names.push(name.to_string());
+        Ok(1 << (self.names.len() - 1))
+    }
+
+    /// Deletes group `name` (not `all`); returns its former mask.
+    pub fn delete(&mut self, name: &str) -> Result<u32> {
+        if name == "all" {
+            return Err(SphError::Setup("cannot delete group 'all'".into()));
+        }
+        let k = self
+            .names
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| SphError::Setup(format!("group '{name}' does not exist")))?;
+        self.names[k].clear();
+        Ok(1 << k)
+    }
+
+    /// Names of existing groups.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.names
+            .iter()
+            .filter(|n| !n.is_empty())
+            .map(|s| s.as_str())
+    }
+}

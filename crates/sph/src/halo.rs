@@ -1,0 +1,87 @@
+//! Ghost particles: the seam between a sub-domain and its surroundings.
+//!
+//! A [`Halo`] creates ghost copies of the particles within the interaction range of the
+//! sub-domain's faces and keeps them up to date. The passes never learn whether a neighbour
+//! is local, a periodic image or (later) a particle of another MPI rank.
+
+use crate::domain::Domain;
+use crate::particles::{Field, Particles};
+use glam::DVec3;
+
+/// Creates and refreshes ghost particles.
+pub trait Halo: Send + Sync {
+    /// Drops the old ghosts and creates new ones covering `range` beyond every face.
+    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64);
+    /// Copies `field` from owners to ghosts (positions are shifted).
+    fn forward(&self, p: &mut Particles, field: Field);
+}
+
+/// Periodic images in a single process.
+#[derive(Clone, Debug, Default)]
+pub struct PeriodicHalo {
+    /// For ghost `k` (index `n_local + k`): its owned source particle.
+    src: Vec<u32>,
+    /// For ghost `k`: position of the ghost minus position of its source.
+    shift: Vec<DVec3>,
+}
+
+impl PeriodicHalo {
+    /// An empty halo.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Source particle of each ghost.
+    pub fn sources(&self) -> &[u32] {
+        &self.src
+    }
+}
+
+impl Halo for PeriodicHalo {
+    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64) {
+        p.clear_ghosts();
+        self.src.clear();
+        self.shift.clear();
+        let len = domain.length();
+        // Axis by axis, images of owned particles and of the ghosts made for earlier axes,
+        // so edges and corners are covered. Several shifts when the box is shorter than the range.
+        for a in 0..domain.dim {
+            if domain.boundary[a] != crate::domain::Boundary::Periodic {
+                continue;
+            }
+            let (lo, hi, l) = (domain.lo[a], domain.hi[a], len[a]);
+            let n_before = p.n_total();
+            for i in 0..n_before {
+                let xi = p.x[i][a];
+                let (root, base) = if i < p.n_local() {
+                    (i as u32, DVec3::ZERO)
+                } else {
+                    let k = i - p.n_local();
+                    (self.src[k], self.shift[k])
+                };
+                let mut k = 1.0;
+                while xi + k * l < hi + range {
+                    let mut s = DVec3::ZERO;
+                    s[a] = k * l;
+                    p.push_ghost(i, s);
+                    self.src.push(root);
+                    self.shift.push(base + s);
+                    k += 1.0;
+                }
+                let mut k = 1.0;
+                while xi - k * l >= lo - range {
+                    let mut s = DVec3::ZERO;
+                    s[a] = -k * l;
+                    p.push_ghost(i, s);
+                    self.src.push(root);
+                    self.shift.push(base + s);
+                    k += 1.0;
+                }
+            }
+        }
+    }
+
+    fn forward(&self, p: &mut Particles, field: Field) {
+        p.copy_to_ghosts(field, &self.src, &self.shift);
+    }
+}

@@ -1,0 +1,280 @@
+//! Cell-linked lists over owned and ghost particles, and full (gather) neighbour lists.
+//!
+//! The list holds, for every owned particle, every other particle (owned or ghost) closer than
+//! `cutoff + skin` at build time. Passes test `r < h` themselves, so a list is valid until some
+//! particle has moved more than `skin/2` (then two particles may have closed the gap).
+
+use crate::domain::Domain;
+use crate::particles::Particles;
+use glam::DVec3;
+use rayon::prelude::*;
+
+/// A uniform grid of cells of edge ≥ the list range, with particles counting-sorted by cell.
+#[derive(Clone, Debug, Default)]
+pub struct CellGrid {
+    origin: DVec3,
+    inv_size: DVec3,
+    dims: [usize; 3],
+    /// `start[c]..start[c+1]` indexes `items` for cell `c`.
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl CellGrid {
+    /// Bins every particle (owned and ghost) of `p` into cells of edge ≥ `range`, covering the
+    /// box grown by `range` on each side.
+    pub fn build(domain: &Domain, p: &Particles, range: f64) -> Self {
+        let mut lo = domain.lo;
+        let mut hi = domain.hi;
+        for a in 0..3 {
+            if a >= domain.dim {
+                lo[a] = 0.0;
+                hi[a] = 0.0;
+                continue;
+            }
+            lo[a] -= range;
+            hi[a] += range;
+        }
+        // also cover particles that drifted outside (between rebuilds, or on non-periodic axes)
+        for x in &p.x {
+            for a in 0..domain.dim {
+                lo[a] = lo[a].min(x[a]);
+                hi[a] = hi[a].max(x[a]);
+            }
+        }
+        let mut dims = [1usize; 3];
+        let mut inv = DVec3::ZERO;
+        for a in 0..domain.dim {
+            let ext = (hi[a] - lo[a]).max(range);
+            let n = ((ext / range).floor() as usize).clamp(1, 1 << 20);
+            dims[a] = n;
+            inv[a] = n as f64 / ext;
+        }
+        let ncell = dims[0] * dims[1] * dims[2];
+        let mut grid = CellGrid {
+            origin: lo,
+            inv_size: inv,
+            dims,
+            start: vec![0; ncell + 1],
+            items: vec![0; p.n_total()],
+        };
+        let cells: Vec<u32> = p.x.iter().map(|&x| grid.cell_of(x) as u32).collect();
+        for &c in &cells {
+            grid.start[c as usize + 1] += 1;
+        }
+        for c in 0..ncell {
+            grid.start[c + 1] += grid.start[c];
+        }
+        let mut fill = grid.start.clone();
+        for (i, &c) in cells.iter().enumerate() {
+            let slot = &mut fill[c as usize];
+            grid.items[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+        grid
+    }
+
+    /// Integer cell coordinates of a position (clamped to the grid).
+    #[inline]
+    pub fn coords(&self, x: DVec3) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for a in 0..3 {
+            let k = ((x[a] - self.origin[a]) * self.inv_size[a]).floor();
+            c[a] = (k.max(0.0) as usize).min(self.dims[a] - 1);
+        }
+        c
+    }
+
+    /// Linear cell index of a position.
+    #[inline]
+    pub fn cell_of(&self, x: DVec3) -> usize {
+        let c = self.coords(x);
+        c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
+    }
+
+    /// Particles of cell `(cx, cy, cz)`.
+    #[inline]
+    pub fn cell(&self, c: [usize; 3]) -> &[u32] {
+        let k = c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2]);
+        &self.items[self.start[k] as usize..self.start[k + 1] as usize]
+    }
+
+    /// Number of cells along each axis.
+    pub fn dims(&self) -> [usize; 3] {
+        self.dims
+    }
+}
+
+/// Full neighbour lists of the owned particles in compressed rows.
+#[derive(Clone, Debug, Default)]
+pub struct NeighborList {
+    /// `offsets[i]..offsets[i+1]` indexes `neighbors` for owned particle `i`.
+    pub offsets: Vec<u32>,
+    /// Neighbour indices (owned or ghost).
+    pub neighbors: Vec<u32>,
+    /// Owned positions when the list was built.
+    x_built: Vec<DVec3>,
+    /// The `cutoff + skin` used.
+    pub range: f64,
+    /// The skin used.
+    pub skin: f64,
+}
+
+/// Particles per parallel work item when building lists.
+const CHUNK: usize = 512;
+
+impl NeighborList {
+    /// Builds the lists with range `cutoff + skin`; neighbours appear in cell order, which is
+    /// deterministic and independent of the thread count.
+    pub fn build(domain: &Domain, p: &Particles, cutoff: f64, skin: f64) -> Self {
+        let range = cutoff + skin;
+        let grid = CellGrid::build(domain, p, range);
+        let r2 = range * range;
+        let n = p.n_local();
+        let dim = domain.dim;
+        let x = &p.x;
+        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n)
+            .into_par_iter()
+            .step_by(CHUNK)
+            .map(|s| {
+                let e = (s + CHUNK).min(n);
+                let mut counts = Vec::with_capacity(e - s);
+                let mut list = Vec::with_capacity((e - s) * 32);
+                for i in s..e {
+                    let before = list.len();
+                    let xi = x[i];
+                    let c = grid.coords(xi);
+                    let d = grid.dims;
+                    let zr = if dim == 3 {
+                        c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
+                    } else {
+                        0..=0
+                    };
+                    for cz in zr {
+                        for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
+                            for cx in c[0].saturating_sub(1)..=(c[0] + 1).min(d[0] - 1) {
+                                for &j in grid.cell([cx, cy, cz]) {
+                                    if j as usize != i && (x[j as usize] - xi).length_squared() < r2
+                                    {
+                                        list.push(j);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    counts.push((list.len() - before) as u32);
+                }
+                (counts, list)
+            })
+            .collect();
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0u32);
+        let total: usize = parts.iter().map(|(_, l)| l.len()).sum();
+        let mut neighbors = Vec::with_capacity(total);
+        for (counts, list) in parts {
+            for c in counts {
+                let last = *offsets.last().unwrap();
+                offsets.push(last + c);
+            }
+            neighbors.extend_from_slice(&list);
+        }
+        Self {
+            offsets,
+            neighbors,
+            x_built: p.x[..n].to_vec(),
+            range,
+            skin,
+        }
+    }
+
+    /// Neighbours of owned particle `i`.
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> &[u32] {
+        &self.neighbors[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+    }
+
+    /// Whether some owned particle moved more than half the skin since the build (or the
+    /// particle count changed), so that the list may miss a pair.
+    pub fn stale(&self, p: &Particles) -> bool {
+        if self.x_built.len() != p.n_local() {
+            return true;
+        }
+        let lim = 0.25 * self.skin * self.skin;
+        p.x[..p.n_local()]
+            .par_iter()
+            .zip(self.x_built.par_iter())
+            .any(|(a, b)| (*a - *b).length_squared() > lim)
+    }
+
+    /// Mean number of neighbours per owned particle within the list range.
+    pub fn mean_neighbors(&self) -> f64 {
+        let n = self.offsets.len().saturating_sub(1);
+        if n == 0 {
+            0.0
+        } else {
+            self.neighbors.len() as f64 / n as f64
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::Boundary;
+    use crate::halo::{Halo, PeriodicHalo};
+    use crate::particles::ParticleInit;
+
+    /// The cell list finds exactly the pairs that brute force over all periodic images finds.
+    #[test]
+    fn matches_brute_force_with_periodic_images() {
+        for dim in [2usize, 3] {
+            let domain = Domain::new(
+                dim,
+                DVec3::ZERO,
+                DVec3::new(1.0, 0.7, if dim == 3 { 0.9 } else { 0.01 }),
+                [Boundary::Periodic, Boundary::Fixed, Boundary::Periodic],
+            );
+            let mut p = Particles::new();
+            let mut s: u64 = 12345;
+            let mut rnd = || {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64
+            };
+            for id in 1..=300u64 {
+                let x = DVec3::new(rnd(), rnd() * 0.7, if dim == 3 { rnd() * 0.9 } else { 0.0 });
+                p.push(ParticleInit::new(x, 1, id));
+            }
+            let rc = 0.16;
+            let mut halo = PeriodicHalo::new();
+            halo.rebuild(&domain, &mut p, rc);
+            let nl = NeighborList::build(&domain, &p, rc, 0.0);
+            for i in 0..p.n_local() {
+                let mut got: Vec<(u64, i64)> = nl
+                    .of(i)
+                    .iter()
+                    .map(|&j| (p.id[j as usize], (p.x[j as usize].x * 1e9) as i64))
+                    .collect();
+                got.sort();
+                let mut want = Vec::new();
+                for j in 0..p.n_local() {
+                    for sx in -1..=1 {
+                        for sz in -1..=1 {
+                            if dim == 2 && sz != 0 {
+                                continue;
+                            }
+                            let sh = DVec3::new(sx as f64, 0.0, sz as f64 * 0.9);
+                            let xj = p.x[j] + sh;
+                            if (i != j || sx != 0 || sz != 0) && (xj - p.x[i]).length() < rc {
+                                want.push((p.id[j], (xj.x * 1e9) as i64));
+                            }
+                        }
+                    }
+                }
+                want.sort();
+                assert_eq!(got, want, "dim {dim}, particle {i}");
+            }
+        }
+    }
+}

@@ -1,0 +1,271 @@
+//! The particle store: one array per field (structure of arrays).
+//!
+//! Owned particles occupy indices `0..n_local()`; ghost copies (periodic images now, halo
+//! particles of other ranks later) follow them. Passes read owned and ghost values alike and
+//! write only owned ones; the halo fills ghosts.
+
+use glam::DVec3;
+
+/// Initial state of one particle, as `create_atoms` or `read_data` gives it.
+#[derive(Clone, Debug)]
+pub struct ParticleInit {
+    /// Position.
+    pub x: DVec3,
+    /// Type, 1-based as in LAMMPS.
+    pub kind: u32,
+    /// Unique id (LAMMPS "tag"), ≥ 1.
+    pub id: u64,
+    /// Mass (per atom; for `atom_style meso` it is taken from the type at setup).
+    pub mass: f64,
+    /// Density (default 0, as in the reference).
+    pub rho: f64,
+    /// Internal energy (default 0).
+    pub e: f64,
+    /// Heat capacity (default 1).
+    pub cv: f64,
+    /// Velocity.
+    pub v: DVec3,
+}
+
+impl ParticleInit {
+    /// A particle at `x` of type `kind` with the reference's defaults (ρ = 0, e = 0, cv = 1, v = 0).
+    pub fn new(x: DVec3, kind: u32, id: u64) -> Self {
+        Self {
+            x,
+            kind,
+            id,
+            mass: 0.0,
+            rho: 0.0,
+            e: 0.0,
+            cv: 1.0,
+            v: DVec3::ZERO,
+        }
+    }
+}
+
+/// Per-particle state of `atom_style meso` and `meso/multiphase`.
+#[derive(Clone, Debug, Default)]
+pub struct Particles {
+    /// Position.
+    pub x: Vec<DVec3>,
+    /// Velocity.
+    pub v: Vec<DVec3>,
+    /// Extrapolated velocity ṽ = v(t) + dt·f(t)/m used by every velocity-dependent pair term.
+    pub vest: Vec<DVec3>,
+    /// Force.
+    pub f: Vec<DVec3>,
+    /// Colour gradient (`sph/colorgradient`).
+    pub colour: Vec<DVec3>,
+    /// Density.
+    pub rho: Vec<f64>,
+    /// dρ/dt.
+    pub drho: Vec<f64>,
+    /// Internal energy (per particle for `meso`, per unit mass for multiphase styles).
+    pub e: Vec<f64>,
+    /// de/dt.
+    pub de: Vec<f64>,
+    /// Heat capacity.
+    pub cv: Vec<f64>,
+    /// Mass.
+    pub mass: Vec<f64>,
+    /// Type, 1-based.
+    pub kind: Vec<u32>,
+    /// Unique id.
+    pub id: Vec<u64>,
+    /// Group membership bits; bit 0 is group `all`.
+    pub mask: Vec<u32>,
+    /// Periodic image counts (how many box lengths a particle was wrapped by).
+    pub image: Vec<[i32; 3]>,
+    n_local: usize,
+}
+
+/// Which per-particle fields a halo update carries to ghosts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Field {
+    /// Position (ghost = owner + shift).
+    Position,
+    /// ρ.
+    Density,
+    /// Colour gradient.
+    Colour,
+    /// Energy e.
+    Energy,
+    /// ṽ.
+    Vest,
+    /// v.
+    Velocity,
+    /// mass and cv (change only through phase change or `set`).
+    MassCv,
+}
+
+impl Particles {
+    /// An empty store.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of owned particles.
+    #[inline]
+    pub fn n_local(&self) -> usize {
+        self.n_local
+    }
+
+    /// Number of owned plus ghost particles.
+    #[inline]
+    pub fn n_total(&self) -> usize {
+        self.x.len()
+    }
+
+    /// Number of ghosts.
+    #[inline]
+    pub fn n_ghost(&self) -> usize {
+        self.x.len() - self.n_local
+    }
+
+    /// Appends an owned particle (ghosts must have been dropped first).
+    pub fn push(&mut self, p: ParticleInit) {
+        assert_eq!(self.n_ghost(), 0, "push with ghosts present");
+        self.x.push(p.x);
+        self.v.push(p.v);
+        self.vest.push(DVec3::ZERO);
+        self.f.push(DVec3::ZERO);
+        self.colour.push(DVec3::ZERO);
+        self.rho.push(p.rho);
+        self.drho.push(0.0);
+        self.e.push(p.e);
+        self.de.push(0.0);
+        self.cv.push(p.cv);
+        self.mass.push(p.mass);
+        self.kind.push(p.kind);
+        self.id.push(p.id);
+        self.mask.push(1);
+        self.image.push([0; 3]);
+        self.n_local += 1;
+    }
+
+    /// Drops every ghost.
+    pub fn clear_ghosts(&mut self) {
+        let n = self.n_local;
+        self.x.truncate(n);
+        self.v.truncate(n);
+        self.vest.truncate(n);
+        self.f.truncate(n);
+        self.colour.truncate(n);
+        self.rho.truncate(n);
+        self.drho.truncate(n);
+        self.e.truncate(n);
+        self.de.truncate(n);
+        self.cv.truncate(n);
+        self.mass.truncate(n);
+        self.kind.truncate(n);
+        self.id.truncate(n);
+        self.mask.truncate(n);
+        self.image.truncate(n);
+    }
+
+    /// Appends a ghost copy of particle `src`, displaced by `shift`.
+    pub fn push_ghost(&mut self, src: usize, shift: DVec3) {
+        self.x.push(self.x[src] + shift);
+        self.v.push(self.v[src]);
+        self.vest.push(self.vest[src]);
+        self.f.push(DVec3::ZERO);
+        self.colour.push(self.colour[src]);
+        self.rho.push(self.rho[src]);
+        self.drho.push(0.0);
+        self.e.push(self.e[src]);
+        self.de.push(0.0);
+        self.cv.push(self.cv[src]);
+        self.mass.push(self.mass[src]);
+        self.kind.push(self.kind[src]);
+        self.id.push(self.id[src]);
+        self.mask.push(self.mask[src]);
+        self.image.push(self.image[src]);
+    }
+
+    /// Reorders the owned particles: new index `k` holds old index `perm[k]`.
+    /// Ghosts must have been dropped.
+    pub fn permute(&mut self, perm: &[usize]) {
+        assert_eq!(self.n_ghost(), 0);
+        assert_eq!(perm.len(), self.n_local);
+        fn apply<T: Copy>(v: &mut Vec<T>, perm: &[usize]) {
+            let out: Vec<T> = perm.iter().map(|&k| v[k]).collect();
+            *v = out;
+        }
+        apply(&mut self.x, perm);
+        apply(&mut self.v, perm);
+        apply(&mut self.vest, perm);
+        apply(&mut self.f, perm);
+        apply(&mut self.colour, perm);
+        apply(&mut self.rho, perm);
+        apply(&mut self.drho, perm);
+        apply(&mut self.e, perm);
+        apply(&mut self.de, perm);
+        apply(&mut self.cv, perm);
+        apply(&mut self.mass, perm);
+        apply(&mut self.kind, perm);
+        apply(&mut self.id, perm);
+        apply(&mut self.mask, perm);
+        apply(&mut self.image, perm);
+    }
+
+    /// Removes the owned particles for which `remove(i)` is true (ghosts must have been dropped).
+    pub fn retain(&mut self, mut keep: impl FnMut(usize) -> bool) {
+        assert_eq!(self.n_ghost(), 0);
+        let perm: Vec<usize> = (0..self.n_local).filter(|&i| keep(i)).collect();
+        let n = perm.len();
+        // permute onto a prefix, then truncate
+        fn apply<T: Copy>(v: &mut Vec<T>, perm: &[usize]) {
+            let out: Vec<T> = perm.iter().map(|&k| v[k]).collect();
+            *v = out;
+        }
+        apply(&mut self.x, &perm);
+        apply(&mut self.v, &perm);
+        apply(&mut self.vest, &perm);
+        apply(&mut self.f, &perm);
+        apply(&mut self.colour, &perm);
+        apply(&mut self.rho, &perm);
+        apply(&mut self.drho, &perm);
+        apply(&mut self.e, &perm);
+        apply(&mut self.de, &perm);
+        apply(&mut self.cv, &perm);
+        apply(&mut self.mass, &perm);
+        apply(&mut self.kind, &perm);
+        apply(&mut self.id, &perm);
+        apply(&mut self.mask, &perm);
+        apply(&mut self.image, &perm);
+        self.n_local = n;
+    }
+
+    /// Copies `field` from each ghost's source particle (`src[k]` for ghost `n_local + k`).
+    pub fn copy_to_ghosts(&mut self, field: Field, src: &[u32], shift: &[DVec3]) {
+        let n = self.n_local;
+        debug_assert_eq!(src.len(), self.n_ghost());
+        match field {
+            Field::Position => {
+                for (k, (&s, &d)) in src.iter().zip(shift).enumerate() {
+                    self.x[n + k] = self.x[s as usize] + d;
+                }
+            }
+            Field::Density => copy(&mut self.rho, n, src),
+            Field::Energy => copy(&mut self.e, n, src),
+            Field::Colour => copy(&mut self.colour, n, src),
+            Field::Vest => copy(&mut self.vest, n, src),
+            Field::Velocity => copy(&mut self.v, n, src),
+            Field::MassCv => {
+                copy(&mut self.mass, n, src);
+                copy(&mut self.cv, n, src);
+            }
+        }
+    }
+
+    /// Index of the owned particle with id `id` (linear search; for set-up and tests).
+    pub fn index_of_id(&self, id: u64) -> Option<usize> {
+        self.id[..self.n_local].iter().position(|&t| t == id)
+    }
+}
+
+fn copy<T: Copy>(v: &mut [T], n: usize, src: &[u32]) {
+    for (k, &s) in src.iter().enumerate() {
+        v[n + k] = v[s as usize];
+    }
+}

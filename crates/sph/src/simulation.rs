@@ -1,0 +1,801 @@
+//! The simulation: owns particles, box, interactions, fixes; `setup`, `step`, `run`.
+//!
+//! One step, in the order of the reference (reference-physics.md §6):
+//! 1. initial integrate (`fix meso`: e, ρ half steps; ṽ = v + dt f/m; v half kick; drift);
+//! 2. ghost refresh, or on a rebuild step wrap, shrink-wrap, sort by cell, new ghosts and lists;
+//! 3. pair passes (density → colour gradient → forces);
+//! 4. post-force fixes in definition order;
+//! 5. final integrate (v, e, ρ second half steps);
+//! 6. end of step: `fix dt/reset`, then the host's output.
+
+use crate::domain::{Boundary, Domain};
+use crate::error::{Result, SphError};
+use crate::fixes::{Fix, MesoQuantity, NamedFix, Value};
+use crate::forcefield::{ForceField, Scratch};
+use crate::groups::Groups;
+use crate::halo::{Halo, PeriodicHalo};
+use crate::neighbors::{CellGrid, NeighborList};
+use crate::particles::{Field, ParticleInit, Particles};
+use glam::DVec3;
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// What the run loop asks of its caller (the script layer, a test, an application).
+pub trait Hooks {
+    /// Evaluates `field` for every owned particle into `out` (length `n_local`).
+    fn eval(
+        &mut self,
+        field: crate::fixes::FieldId,
+        view: &View,
+        out: &mut [f64],
+    ) -> std::result::Result<(), String>;
+    /// Called once after the set-up force evaluation of each run (step 0 of the run).
+    fn setup_done(&mut self, _sim: &Simulation) -> Result<Control> {
+        Ok(Control::Continue)
+    }
+    /// Called after every completed step.
+    fn end_of_step(&mut self, _sim: &Simulation) -> Result<Control> {
+        Ok(Control::Continue)
+    }
+}
+
+/// Hooks that define no fields and observe nothing.
+pub struct NoHooks;
+
+impl Hooks for NoHooks {
+    fn eval(
+        &mut self,
+        field: crate::fixes::FieldId,
+        _: &View,
+        _: &mut [f64],
+    ) -> std::result::Result<(), String> {
+        Err(format!("no host to evaluate field {}", field.0))
+    }
+}
+
+/// Whether the run goes on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// Stop after this step (e.g. `quit` inside `run ... every`).
+    Stop,
+}
+
+/// A read-only view of the state for host callbacks.
+pub struct View<'a> {
+    /// Particles (owned first).
+    pub particles: &'a Particles,
+    /// The box.
+    pub domain: &'a Domain,
+    /// Current step.
+    pub step: u64,
+    /// Elapsed simulated time.
+    pub time: f64,
+    /// Time step.
+    pub dt: f64,
+}
+
+/// How neighbour lists are kept.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NeighborSettings {
+    /// Skin added to the largest cutoff. The lists are rebuilt when a particle moved more
+    /// than half of it, so the physics does not depend on it; `None` picks 10 % of the cutoff.
+    pub skin: Option<f64>,
+    /// Rebuilds between reorderings of the particles by cell.
+    pub sort_every: u32,
+}
+
+impl Default for NeighborSettings {
+    fn default() -> Self {
+        Self {
+            skin: None,
+            sort_every: 1,
+        }
+    }
+}
+
+/// Wall-clock seconds spent in each phase.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Wrap, sort, ghosts, lists.
+    pub neighbor: f64,
+    /// Ghost refresh between rebuilds.
+    pub halo: f64,
+    /// Density pass.
+    pub density: f64,
+    /// Colour-gradient pass.
+    pub colour: f64,
+    /// Per-particle EOS and stresses.
+    pub prepare: f64,
+    /// Force pass.
+    pub force: f64,
+    /// Integration and fixes.
+    pub integrate: f64,
+    /// Host callbacks (output).
+    pub output: f64,
+}
+
+/// A copy of the owned state, kept so that a blow-up can leave the last good state on disk.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    /// Step of the copy.
+    pub step: u64,
+    /// Time of the copy.
+    pub time: f64,
+    /// Owned particles.
+    pub particles: Particles,
+    /// The box.
+    pub domain: Domain,
+}
+
+/// The simulation state and its driver.
+pub struct Simulation {
+    /// The box.
+    pub domain: Domain,
+    /// Particles.
+    pub particles: Particles,
+    /// Number of particle types.
+    pub ntypes: u32,
+    /// `atom_style meso` takes masses per type (`mass` command); `meso/multiphase` per particle.
+    pub per_type_mass: bool,
+    /// Per-type masses, index 1..=ntypes.
+    pub type_mass: Vec<Option<f64>>,
+    /// Named groups.
+    pub groups: Groups,
+    /// Interactions (`pair_style` + `pair_coeff`).
+    pub forcefield: Option<ForceField>,
+    /// Fixes in definition order.
+    pub fixes: Vec<NamedFix>,
+    /// Time step.
+    pub dt: f64,
+    /// Current step.
+    pub step: u64,
+    /// Elapsed simulated time.
+    pub time: f64,
+    /// Neighbour-list policy.
+    pub neighbor: NeighborSettings,
+    /// Steps between snapshots of the last good state (0 = never).
+    pub snapshot_every: u64,
+    /// Time spent per phase since creation.
+    pub timings: Timings,
+    /// Neighbour-list rebuilds since creation.
+    pub rebuilds: u64,
+    halo: PeriodicHalo,
+    nlist: NeighborList,
+    scratch: Scratch,
+    buf: Vec<f64>,
+    last_good: Option<Snapshot>,
+    next_id: u64,
+    ready: bool,
+}
+
+impl Simulation {
+    /// An empty simulation in `domain` with `ntypes` types.
+    pub fn new(domain: Domain, ntypes: u32, per_type_mass: bool) -> Result<Self> {
+        if !(2..=3).contains(&domain.dim) {
+            return Err(SphError::InvalidParameter {
+                name: "dimension",
+                value: domain.dim as f64,
+                why: "must be 2 or 3",
+            });
+        }
+        if ntypes == 0 {
+            return Err(SphError::Setup(
+                "the box needs at least one atom type".into(),
+            ));
+        }
+        for a in 0..domain.dim {
+            if !(domain.hi[a] > domain.lo[a]) {
+                return Err(SphError::Setup(format!(
+                    "box axis {a} has lo {} ≥ hi {}",
+                    domain.lo[a], domain.hi[a]
+                )));
+            }
+        }
+        Ok(Self {
+            domain,
+            particles: Particles::new(),
+            ntypes,
+            per_type_mass,
+            type_mass: vec![None; ntypes as usize + 1],
+            groups: Groups::default(),
+            forcefield: None,
+            fixes: Vec::new(),
+            dt: 0.005,
+            step: 0,
+            time: 0.0,
+            neighbor: NeighborSettings::default(),
+            snapshot_every: 100,
+            timings: Timings::default(),
+            rebuilds: 0,
+            halo: PeriodicHalo::new(),
+            nlist: NeighborList::default(),
+            scratch: Scratch::default(),
+            buf: Vec::new(),
+            last_good: None,
+            next_id: 1,
+            ready: false,
+        })
+    }
+
+    /// Adds an owned particle; `id == 0` assigns the next free id.
+    pub fn add_particle(&mut self, mut p: ParticleInit) -> Result<u64> {
+        if p.kind == 0 || p.kind > self.ntypes {
+            return Err(SphError::UnknownType {
+                kind: p.kind,
+                ntypes: self.ntypes,
+            });
+        }
+        self.particles.clear_ghosts();
+        if p.id == 0 {
+            p.id = self.next_id;
+        }
+        self.next_id = self.next_id.max(p.id + 1);
+        let id = p.id;
+        self.particles.push(p);
+        self.ready = false;
+        Ok(id)
+    }
+
+    /// Removes owned particles for which `remove` is true.
+    pub fn remove_particles(&mut self, remove: impl Fn(&Particles, usize) -> bool) {
+        self.particles.clear_ghosts();
+        let keep: Vec<bool> = (0..self.particles.n_local())
+            .map(|i| !remove(&self.particles, i))
+            .collect();
+        self.particles.retain(|i| keep[i]);
+        self.ready = false;
+    }
+
+    /// Marks the neighbour lists and ghosts stale (call after editing particles directly).
+    pub fn invalidate(&mut self) {
+        self.ready = false;
+    }
+
+    /// Neighbour list in use.
+    pub fn neighbor_list(&self) -> &NeighborList {
+        &self.nlist
+    }
+
+    /// The last good state, if one was kept.
+    pub fn last_good(&self) -> Option<&Snapshot> {
+        self.last_good.as_ref()
+    }
+
+    /// Adds a fix; an existing fix with the same id is replaced in place, as in LAMMPS.
+    pub fn add_fix(&mut self, f: NamedFix) {
+        if let Some(old) = self.fixes.iter_mut().find(|o| o.id == f.id) {
+            *old = f;
+        } else {
+            self.fixes.push(f);
+        }
+    }
+
+    /// Removes fix `id`; false when there is none.
+    pub fn remove_fix(&mut self, id: &str) -> bool {
+        let n = self.fixes.len();
+        self.fixes.retain(|f| f.id != id);
+        self.fixes.len() != n
+    }
+
+    fn view(&self) -> View<'_> {
+        View {
+            particles: &self.particles,
+            domain: &self.domain,
+            step: self.step,
+            time: self.time,
+            dt: self.dt,
+        }
+    }
+
+    fn cutoff(&self) -> f64 {
+        self.forcefield
+            .as_ref()
+            .map(|f| f.max_cutoff())
+            .unwrap_or(0.0)
+    }
+
+    fn skin(&self) -> f64 {
+        let rc = self.cutoff();
+        self.neighbor.skin.filter(|s| *s > 0.0).unwrap_or(0.1 * rc)
+    }
+
+    /// Checks masses, types and densities before a run.
+    fn validate(&mut self) -> Result<()> {
+        let n = self.particles.n_local();
+        if self.per_type_mass {
+            for i in 0..n {
+                let k = self.particles.kind[i];
+                match self.type_mass[k as usize] {
+                    Some(m) => self.particles.mass[i] = m,
+                    None => {
+                        return Err(SphError::Setup(format!(
+                            "no mass set for type {k} (atom_style meso takes masses per type: `mass {k} VALUE`)"
+                        )))
+                    }
+                }
+            }
+        }
+        let ff = self.forcefield.as_ref();
+        for i in 0..n {
+            let p = &self.particles;
+            if !(p.mass[i] > 0.0 && p.mass[i].is_finite()) {
+                return Err(SphError::BadMass {
+                    id: p.id[i],
+                    kind: p.kind[i],
+                    mass: p.mass[i],
+                });
+            }
+            if let Some(ff) = ff {
+                if ff.needs_density(p.kind[i]) && !(p.rho[i] > 0.0 && p.rho[i].is_finite()) {
+                    return Err(SphError::Setup(format!(
+                        "particle {} (type {}) has density {}: its pair styles divide by ρ (`set ... meso_rho VALUE`)",
+                        p.id[i], p.kind[i], p.rho[i]
+                    )));
+                }
+            }
+        }
+        if !(self.dt > 0.0 && self.dt.is_finite()) {
+            return Err(SphError::InvalidParameter {
+                name: "timestep",
+                value: self.dt,
+                why: "must be positive",
+            });
+        }
+        Ok(())
+    }
+
+    /// Wrap, shrink-wrap, sort by cell, ghosts and neighbour lists.
+    fn rebuild(&mut self) -> Result<()> {
+        let t0 = Instant::now();
+        self.particles.clear_ghosts();
+        self.domain.wrap(&mut self.particles);
+        let rc = self.cutoff();
+        let skin = self.skin();
+        let range = (rc + skin).max(1e-300);
+        if self.domain.boundary.contains(&Boundary::Shrink) {
+            self.domain.shrink_wrap(&self.particles, 1e-6 * range);
+        }
+        if let Some(i) = self.domain.first_outside(&self.particles) {
+            let p = &self.particles;
+            return Err(SphError::BlowUp {
+                step: self.step,
+                id: p.id[i],
+                kind: p.kind[i],
+                what: format!(
+                    "left the box through a fixed boundary at ({:.6e}, {:.6e}, {:.6e})",
+                    p.x[i].x, p.x[i].y, p.x[i].z
+                ),
+            });
+        }
+        let sort =
+            self.neighbor.sort_every > 0 && self.rebuilds % self.neighbor.sort_every as u64 == 0;
+        if sort && rc > 0.0 {
+            let grid = CellGrid::build(&self.domain, &self.particles, range);
+            let n = self.particles.n_local();
+            let mut keys: Vec<(u32, usize)> = (0..n)
+                .map(|i| (grid.cell_of(self.particles.x[i]) as u32, i))
+                .collect();
+            keys.sort_unstable();
+            if keys.iter().enumerate().any(|(k, &(_, i))| k != i) {
+                let perm: Vec<usize> = keys.into_iter().map(|(_, i)| i).collect();
+                self.particles.permute(&perm);
+            }
+        }
+        if rc > 0.0 {
+            self.halo.rebuild(&self.domain, &mut self.particles, range);
+            self.nlist = NeighborList::build(&self.domain, &self.particles, rc, skin);
+        } else {
+            self.nlist = NeighborList::build(&self.domain, &self.particles, 0.0, 0.0);
+        }
+        self.rebuilds += 1;
+        self.timings.neighbor += t0.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// Ghosts and lists are valid for the current positions.
+    fn refresh_neighbors(&mut self) -> Result<()> {
+        let shrink = self.domain.boundary.contains(&Boundary::Shrink);
+        if !self.ready || shrink || self.nlist.stale(&self.particles) {
+            self.rebuild()?;
+            self.ready = true;
+        } else {
+            let t0 = Instant::now();
+            for f in [Field::Position, Field::Vest, Field::Energy, Field::Density] {
+                self.halo.forward(&mut self.particles, f);
+            }
+            self.timings.halo += t0.elapsed().as_secs_f64();
+        }
+        Ok(())
+    }
+
+    /// Pair passes into f, drho, de of owned particles.
+    fn compute_forces(&mut self) {
+        let n = self.particles.n_local();
+        let Some(ff) = self.forcefield.as_ref() else {
+            let p = &mut self.particles;
+            p.f[..n].iter_mut().for_each(|f| *f = DVec3::ZERO);
+            p.drho[..n].iter_mut().for_each(|d| *d = 0.0);
+            p.de[..n].iter_mut().for_each(|d| *d = 0.0);
+            return;
+        };
+        let t0 = Instant::now();
+        if ff.density_due(self.step) {
+            ff.density_pass(&mut self.particles, &self.nlist);
+            self.halo.forward(&mut self.particles, Field::Density);
+        }
+        let t1 = Instant::now();
+        if ff.colour_due(self.step) {
+            ff.colour_pass(&mut self.particles, &self.nlist);
+            self.halo.forward(&mut self.particles, Field::Colour);
+        }
+        let t2 = Instant::now();
+        ff.prepare(&self.particles, &mut self.scratch);
+        let t3 = Instant::now();
+        ff.force_pass(&mut self.particles, &self.nlist, &self.scratch);
+        let t4 = Instant::now();
+        self.timings.density += (t1 - t0).as_secs_f64();
+        self.timings.colour += (t2 - t1).as_secs_f64();
+        self.timings.prepare += (t3 - t2).as_secs_f64();
+        self.timings.force += (t4 - t3).as_secs_f64();
+    }
+
+    /// Evaluates a [`Value`] per owned particle into `self.buf`.
+    fn eval_value(&mut self, v: Value, hooks: &mut dyn Hooks) -> Result<()> {
+        let n = self.particles.n_local();
+        let mut buf = std::mem::take(&mut self.buf);
+        buf.resize(n, 0.0);
+        match v {
+            Value::Const(c) => buf.iter_mut().for_each(|b| *b = c),
+            Value::Field(id) => hooks
+                .eval(id, &self.view(), &mut buf)
+                .map_err(SphError::Host)?,
+        }
+        self.buf = buf;
+        Ok(())
+    }
+
+    /// Post-force fixes, in definition order.
+    fn post_force(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
+        let n = self.particles.n_local();
+        let fixes = std::mem::take(&mut self.fixes);
+        let res = (|| {
+            for nf in &fixes {
+                let g = nf.group;
+                match &nf.fix {
+                    Fix::SetForce { f, region } => {
+                        for (a, comp) in f.iter().enumerate() {
+                            let Some(v) = comp else { continue };
+                            self.eval_value(*v, hooks)?;
+                            let p = &mut self.particles;
+                            for i in 0..n {
+                                if p.mask[i] & g != 0
+                                    && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
+                                {
+                                    p.f[i][a] = self.buf[i];
+                                }
+                            }
+                        }
+                    }
+                    Fix::AddForce { f, region } => {
+                        for (a, v) in f.iter().enumerate() {
+                            if *v == Value::Const(0.0) {
+                                continue;
+                            }
+                            self.eval_value(*v, hooks)?;
+                            let p = &mut self.particles;
+                            for i in 0..n {
+                                if p.mask[i] & g != 0
+                                    && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
+                                {
+                                    p.f[i][a] += self.buf[i];
+                                }
+                            }
+                        }
+                    }
+                    Fix::Gravity {
+                        magnitude,
+                        direction,
+                    } => {
+                        self.eval_value(*magnitude, hooks)?;
+                        let dir = direction.normalize_or_zero();
+                        let p = &mut self.particles;
+                        for i in 0..n {
+                            if p.mask[i] & g != 0 {
+                                p.f[i] += p.mass[i] * self.buf[i] * dir;
+                            }
+                        }
+                    }
+                    Fix::Enforce2d => {
+                        let p = &mut self.particles;
+                        for i in 0..n {
+                            if p.mask[i] & g != 0 {
+                                p.f[i].z = 0.0;
+                                p.v[i].z = 0.0;
+                                p.vest[i].z = 0.0;
+                            }
+                        }
+                    }
+                    Fix::SetMeso {
+                        quantity,
+                        value,
+                        region,
+                    } => {
+                        self.eval_value(*value, hooks)?;
+                        let p = &mut self.particles;
+                        for i in 0..n {
+                            if p.mask[i] & g != 0
+                                && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
+                            {
+                                match quantity {
+                                    MesoQuantity::Rho => p.rho[i] = self.buf[i],
+                                    MesoQuantity::E => p.e[i] = self.buf[i],
+                                    MesoQuantity::T => p.e[i] = p.cv[i] * self.buf[i],
+                                }
+                            }
+                        }
+                    }
+                    Fix::SetMesoDe {
+                        value: Some(v),
+                        region,
+                    } => {
+                        self.eval_value(*v, hooks)?;
+                        let p = &mut self.particles;
+                        for i in 0..n {
+                            if p.mask[i] & g != 0
+                                && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
+                            {
+                                p.de[i] = self.buf[i];
+                            }
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            Ok(())
+        })();
+        self.fixes = fixes;
+        res
+    }
+
+    /// First half of `fix meso` / `fix meso/stationary`.
+    fn initial_integrate(&mut self) {
+        let dt = self.dt;
+        let dtf = 0.5 * dt;
+        let n = self.particles.n_local();
+        for nf in &self.fixes {
+            let g = nf.group;
+            let p = &mut self.particles;
+            match nf.fix {
+                Fix::Meso => {
+                    for i in 0..n {
+                        if p.mask[i] & g == 0 {
+                            continue;
+                        }
+                        let dtfm = dtf / p.mass[i];
+                        p.e[i] += dtf * p.de[i];
+                        p.rho[i] += dtf * p.drho[i];
+                        p.vest[i] = p.v[i] + 2.0 * dtfm * p.f[i];
+                        p.v[i] += dtfm * p.f[i];
+                        p.x[i] += dt * p.v[i];
+                    }
+                }
+                Fix::MesoStationary => {
+                    for i in 0..n {
+                        if p.mask[i] & g != 0 {
+                            p.e[i] += dtf * p.de[i];
+                            p.rho[i] += dtf * p.drho[i];
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Second half of `fix meso` / `fix meso/stationary`.
+    fn final_integrate(&mut self) {
+        let dtf = 0.5 * self.dt;
+        let n = self.particles.n_local();
+        for nf in &self.fixes {
+            let g = nf.group;
+            let p = &mut self.particles;
+            match nf.fix {
+                Fix::Meso => {
+                    for i in 0..n {
+                        if p.mask[i] & g != 0 {
+                            let dtfm = dtf / p.mass[i];
+                            p.v[i] += dtfm * p.f[i];
+                            p.e[i] += dtf * p.de[i];
+                            p.rho[i] += dtf * p.drho[i];
+                        }
+                    }
+                }
+                Fix::MesoStationary => {
+                    for i in 0..n {
+                        if p.mask[i] & g != 0 {
+                            p.e[i] += dtf * p.de[i];
+                            p.rho[i] += dtf * p.drho[i];
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// `fix dt/reset` at the end of a step.
+    fn end_of_step_fixes(&mut self) {
+        let n = self.particles.n_local();
+        let step = self.step;
+        let mut new_dt = None;
+        for nf in &mut self.fixes {
+            if let Fix::DtReset {
+                every,
+                dtmin,
+                dtmax,
+                xmax,
+                last_change,
+            } = &mut nf.fix
+            {
+                if *every == 0 || step % *every != 0 {
+                    continue;
+                }
+                let p = &self.particles;
+                let g = nf.group;
+                let mut dt = f64::INFINITY;
+                for i in 0..n {
+                    if p.mask[i] & g == 0 {
+                        continue;
+                    }
+                    let v = p.v[i].length();
+                    let a = p.f[i].length() / p.mass[i];
+                    if v > 0.0 {
+                        dt = dt.min(*xmax / v);
+                    }
+                    if a > 0.0 {
+                        dt = dt.min((2.0 * *xmax / a).sqrt());
+                    }
+                }
+                if let Some(lo) = *dtmin {
+                    dt = dt.max(lo);
+                }
+                if let Some(hi) = *dtmax {
+                    dt = dt.min(hi);
+                }
+                if dt.is_finite() && dt != self.dt {
+                    *last_change = step;
+                    new_dt = Some(dt);
+                }
+            }
+        }
+        if let Some(dt) = new_dt {
+            self.dt = dt;
+        }
+    }
+
+    /// Detects non-finite state (or particles far outside a non-periodic box).
+    fn check_blow_up(&self) -> Result<()> {
+        let p = &self.particles;
+        let n = p.n_local();
+        let bad = (0..n).into_par_iter().find_first(|&i| {
+            !(p.x[i].is_finite()
+                && p.v[i].is_finite()
+                && p.rho[i].is_finite()
+                && p.e[i].is_finite())
+        });
+        if let Some(i) = bad {
+            return Err(SphError::BlowUp {
+                step: self.step,
+                id: p.id[i],
+                kind: p.kind[i],
+                what: format!(
+                    "has a non-finite state: x = {:?}, v = {:?}, rho = {}, e = {}",
+                    p.x[i].to_array(),
+                    p.v[i].to_array(),
+                    p.rho[i],
+                    p.e[i]
+                ),
+            });
+        }
+        // a particle many box lengths away along a periodic axis means a runaway velocity
+        let len = self.domain.length();
+        for i in 0..n {
+            for a in 0..self.domain.dim {
+                let far = 2.0 * len[a];
+                if p.x[i][a] < self.domain.lo[a] - far || p.x[i][a] > self.domain.hi[a] + far {
+                    return Err(SphError::BlowUp {
+                        step: self.step,
+                        id: p.id[i],
+                        kind: p.kind[i],
+                        what: format!("is far outside the box at {:?}", p.x[i].to_array()),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn snapshot(&mut self) {
+        let mut particles = self.particles.clone();
+        particles.clear_ghosts();
+        self.last_good = Some(Snapshot {
+            step: self.step,
+            time: self.time,
+            particles,
+            domain: self.domain.clone(),
+        });
+    }
+
+    /// Prepares a run: checks the set-up, sets ṽ = v for `fix meso`, builds lists and ghosts,
+    /// evaluates forces once and applies the post-force fixes (LAMMPS `setup`).
+    pub fn setup(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
+        self.validate()?;
+        let n = self.particles.n_local();
+        self.particles.clear_ghosts();
+        for nf in &self.fixes {
+            if matches!(nf.fix, Fix::Meso) {
+                let p = &mut self.particles;
+                for i in 0..n {
+                    if p.mask[i] & nf.group != 0 {
+                        p.vest[i] = p.v[i];
+                    }
+                }
+            }
+        }
+        self.ready = false;
+        self.refresh_neighbors()?;
+        self.halo.forward(&mut self.particles, Field::MassCv);
+        self.compute_forces();
+        self.post_force(hooks)?;
+        self.check_blow_up()?;
+        if self.snapshot_every > 0 {
+            self.snapshot();
+        }
+        Ok(())
+    }
+
+    /// Advances one step (after [`Simulation::setup`]).
+    pub fn step(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
+        let t0 = Instant::now();
+        self.step += 1;
+        self.initial_integrate();
+        self.timings.integrate += t0.elapsed().as_secs_f64();
+        self.refresh_neighbors()?;
+        self.compute_forces();
+        let t1 = Instant::now();
+        self.post_force(hooks)?;
+        self.final_integrate();
+        self.time += self.dt;
+        self.check_blow_up()?;
+        self.end_of_step_fixes();
+        if self.snapshot_every > 0 && self.step % self.snapshot_every == 0 {
+            self.snapshot();
+        }
+        self.timings.integrate += t1.elapsed().as_secs_f64();
+        Ok(())
+    }
+
+    /// `run N`: set-up, then `n` steps, calling the hooks; stops early on [`Control::Stop`].
+    /// Returns the number of steps taken.
+    pub fn run(&mut self, n: u64, hooks: &mut dyn Hooks) -> Result<u64> {
+        self.setup(hooks)?;
+        let t = Instant::now();
+        let c = hooks.setup_done(self)?;
+        self.timings.output += t.elapsed().as_secs_f64();
+        if c == Control::Stop {
+            return Ok(0);
+        }
+        for k in 0..n {
+            self.step(hooks)?;
+            let t = Instant::now();
+            let c = hooks.end_of_step(self)?;
+            self.timings.output += t.elapsed().as_secs_f64();
+            if c == Control::Stop {
+                return Ok(k + 1);
+            }
+        }
+        Ok(n)
+    }
+}
