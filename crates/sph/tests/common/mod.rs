@@ -1,0 +1,109 @@
+//! Builders shared by the validation tests: lattice boxes and the multiphase stack of the
+//! reference examples (rhosum/multiphase + colorgradient + taitwater/multiphase + surfacetension).
+#![allow(dead_code)]
+
+use sph::lattice::{Lattice, LatticeStyle};
+use sph::*;
+
+/// A periodic box `[0, l]^d` filled with a lattice of spacing `dx` (origin ½), all of type 1.
+pub fn lattice_box(dim: usize, l: [f64; 3], dx: f64, ntypes: u32, boundary: [Boundary; 3]) -> Simulation {
+    let hi = DVec3::new(l[0], l[1], if dim == 3 { l[2] } else { 1e-3 });
+    let lo = if dim == 3 { DVec3::ZERO } else { DVec3::new(0.0, 0.0, -1e-3) };
+    let domain = Domain::new(dim, lo, hi, boundary);
+    let mut sim = Simulation::new(domain, ntypes, false).unwrap();
+    let style = if dim == 2 { LatticeStyle::Sq } else { LatticeStyle::Sc };
+    let mut lat = Lattice::new(style, dx, false, dim);
+    lat.origin = [0.5, 0.5, if dim == 3 { 0.5 } else { 0.0 }];
+    let closed = [false; 3];
+    for x in lat.points(lo, hi, dim, closed) {
+        sim.add_particle(ParticleInit::new(x, 1, 0)).unwrap();
+    }
+    sim
+}
+
+/// Multiphase parameters for all types (equal per type here).
+#[derive(Clone, Copy)]
+pub struct Phase {
+    pub rho0: f64,
+    pub c0: f64,
+    pub eta: f64,
+    pub gamma: f64,
+    pub pb: f64,
+}
+
+/// The reference's multiphase stack with cutoff `h`, surface tension `alpha[i][j]` (1-based
+/// types; `alpha[0]` unused), per-type phases.
+pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &[Vec<f64>], surface: bool) {
+    let nt = sim.ntypes;
+    let mut styles = vec![
+        StyleEntry { kind: StyleKind::RhoSumMultiphase, every: 1 },
+        StyleEntry { kind: StyleKind::TaitWaterMultiphase, every: 0 },
+    ];
+    if surface {
+        styles.insert(1, StyleEntry { kind: StyleKind::ColorGradient, every: 1 });
+        styles.push(StyleEntry { kind: StyleKind::SurfaceTension, every: 0 });
+    }
+    let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).unwrap();
+    for i in 1..=nt {
+        for j in i..=nt {
+            let (a, b) = (phases[i as usize - 1], phases[j as usize - 1]);
+            let eta = if a.eta + b.eta > 0.0 { 2.0 * a.eta * b.eta / (a.eta + b.eta) } else { 0.0 };
+            ff.set_coeff(StyleKind::RhoSumMultiphase, i, j, Coeff::RhoSumMultiphase { h }).unwrap();
+            ff.set_coeff(
+                StyleKind::TaitWaterMultiphase,
+                i,
+                j,
+                Coeff::TaitWaterMultiphase { rho0: a.rho0, c0: a.c0, eta, gamma: a.gamma, h, pb: a.pb },
+            )
+            .unwrap();
+            if surface {
+                ff.set_coeff(StyleKind::ColorGradient, i, j, Coeff::ColorGradient { h, alpha: alpha[i as usize][j as usize] })
+                    .unwrap();
+                ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h }).unwrap();
+            }
+        }
+    }
+    sim.forcefield = Some(ff);
+}
+
+/// Sets mass = ρ dx^d and ρ for every particle of type `kind`.
+pub fn set_phase_density(sim: &mut Simulation, kind: u32, rho: f64, dx: f64) {
+    let dim = sim.domain.dim as i32;
+    let p = &mut sim.particles;
+    for i in 0..p.n_local() {
+        if p.kind[i] == kind {
+            p.rho[i] = rho;
+            p.mass[i] = rho * dx.powi(dim);
+        }
+    }
+}
+
+/// `fix meso` on everything.
+pub fn integrate_all(sim: &mut Simulation) {
+    sim.add_fix(NamedFix { id: "integrate".into(), group: 1, fix: Fix::Meso });
+}
+
+/// Total momentum Σ m v of owned particles.
+pub fn momentum(sim: &Simulation) -> DVec3 {
+    let p = &sim.particles;
+    (0..p.n_local()).map(|i| p.mass[i] * p.v[i]).sum()
+}
+
+/// Largest speed.
+pub fn max_speed(sim: &Simulation) -> f64 {
+    let p = &sim.particles;
+    (0..p.n_local()).map(|i| p.v[i].length()).fold(0.0, f64::max)
+}
+
+/// Hooks that call a closure after every step.
+pub struct EachStep<F: FnMut(&Simulation)>(pub F);
+
+impl<F: FnMut(&Simulation)> Hooks for EachStep<F> {
+    fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
+        Err("no fields".into())
+    }
+    fn end_of_step(&mut self, sim: &Simulation) -> sph::Result<Control> {
+        (self.0)(sim);
+        Ok(Control::Continue)
+    }
+}
