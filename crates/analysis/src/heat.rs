@@ -340,8 +340,14 @@ mod tests {
         // far field keeps the initial temperatures; identical media reduce to the erf form
         assert!((two_media_temperature(x0 - 50.0, t, x0, &l, &r) - 3.0).abs() < 1e-12);
         assert!((two_media_temperature(x0 + 50.0, t, x0, &l, &r) + 1.0).abs() < 1e-12);
-        let same = Medium { temperature: 2.0, ..l };
-        let first = Medium { temperature: 1.0, ..l };
+        let same = Medium {
+            temperature: 2.0,
+            ..l
+        };
+        let first = Medium {
+            temperature: 1.0,
+            ..l
+        };
         for &x in &[-0.5, 0.0, 0.1, 0.3, 0.9] {
             let a = two_media_temperature(x, t, x0, &first, &same);
             let b = identical_media_temperature(x, t, x0, 1.0, 2.0, l.diffusivity());

@@ -150,7 +150,11 @@ pub(crate) fn same_len(what: &'static str, len: usize, expected: usize) -> Resul
     if len == expected {
         Ok(())
     } else {
-        Err(AnalysisError::LengthMismatch { what, len, expected })
+        Err(AnalysisError::LengthMismatch {
+            what,
+            len,
+            expected,
+        })
     }
 }
 

@@ -149,8 +149,8 @@ mod tests {
             let y = p.width * i as f64 / 10.0;
             let (hy, ht) = (1e-6, 1e-4);
             let dt = (p.velocity(y, t + ht) - p.velocity(y, t - ht)) / (2.0 * ht);
-            let dyy =
-                (p.velocity(y + hy, t) - 2.0 * p.velocity(y, t) + p.velocity(y - hy, t)) / (hy * hy);
+            let dyy = (p.velocity(y + hy, t) - 2.0 * p.velocity(y, t) + p.velocity(y - hy, t))
+                / (hy * hy);
             let rhs = p.force + p.nu * dyy;
             assert!((dt - rhs).abs() < 1e-5 * p.force, "y = {y}: {dt} vs {rhs}");
         }

@@ -368,8 +368,16 @@ mod tests {
             let rel = |a: f64, b: f64| (a - b).abs() <= 6e-6 * b.abs().max(1.0);
             assert!(rel(s.p_star, p), "p* {} vs {p}", s.p_star);
             assert!(rel(s.u_star, u), "u* {} vs {u}", s.u_star);
-            assert!(rel(s.rho_star_left, rl), "rho*L {} vs {rl}", s.rho_star_left);
-            assert!(rel(s.rho_star_right, rr), "rho*R {} vs {rr}", s.rho_star_right);
+            assert!(
+                rel(s.rho_star_left, rl),
+                "rho*L {} vs {rl}",
+                s.rho_star_left
+            );
+            assert!(
+                rel(s.rho_star_right, rr),
+                "rho*R {} vs {rr}",
+                s.rho_star_right
+            );
         }
     }
 
@@ -378,7 +386,11 @@ mod tests {
         // reference-physics.md shock_tube: exact_solution.dat plateau values at t = 20, x0 = 0
         let s = solve(State::new(1.0, 0.0, 1.0), State::new(0.25, 0.0, 0.25), 1.4).unwrap();
         assert!(close(s.rho_star_left, 0.5939, 5e-5), "{}", s.rho_star_left);
-        assert!(close(s.rho_star_right, 0.3964, 5e-5), "{}", s.rho_star_right);
+        assert!(
+            close(s.rho_star_right, 0.3964, 5e-5),
+            "{}",
+            s.rho_star_right
+        );
         assert!(close(s.u_star, 0.5856, 5e-5), "{}", s.u_star);
         assert!(close(s.p_star, 0.4821, 5e-5), "{}", s.p_star);
         let t = 20.0;
@@ -407,7 +419,11 @@ mod tests {
         let e_tot = |w: &State| 0.5 * w.rho * w.u * w.u + w.p / (g - 1.0);
         let flux = |w: &State, v: f64| {
             let m = w.rho * (w.u - v);
-            [m, m * (w.u - v) + w.p, (e_tot(w) + w.p) * w.u - v * e_tot(w)]
+            [
+                m,
+                m * (w.u - v) + w.p,
+                (e_tot(w) + w.p) * w.u - v * e_tot(w),
+            ]
         };
         let sides = [
             (s.left, s.left_wave, s.rho_star_left, -1.0),
@@ -439,7 +455,9 @@ mod tests {
                         let iw = w.u - sign * 2.0 * w.sound_speed(g) / (g - 1.0);
                         assert!((iw - inv).abs() < 1e-10 * (1.0 + inv.abs()));
                         // a fan is a characteristic: xi = u -+ c inside it
-                        assert!((w.u + sign * w.sound_speed(g) - xi).abs() < 1e-9 * (1.0 + xi.abs()));
+                        assert!(
+                            (w.u + sign * w.sound_speed(g) - xi).abs() < 1e-9 * (1.0 + xi.abs())
+                        );
                     }
                 }
             }
@@ -449,20 +467,20 @@ mod tests {
     #[test]
     fn jump_conditions_hold_for_all_wave_patterns() {
         let cases = [
-            ((1.0, 0.0, 1.0), (0.125, 0.0, 0.1)),    // rarefaction + shock
-            ((1.0, 0.0, 1.0), (0.25, 0.0, 0.25)),    // reference shock tube
-            ((1.0, -2.0, 0.4), (1.0, 2.0, 0.4)),     // two rarefactions
-            ((1.0, 3.0, 1.0), (1.0, -3.0, 1.0)),     // two shocks
-            ((0.3, 0.5, 0.02), (2.0, -1.0, 40.0)),   // shock + rarefaction
-            ((1.0, 0.0, 1000.0), (1.0, 0.0, 0.01)),  // strong shock
+            ((1.0, 0.0, 1.0), (0.125, 0.0, 0.1)),   // rarefaction + shock
+            ((1.0, 0.0, 1.0), (0.25, 0.0, 0.25)),   // reference shock tube
+            ((1.0, -2.0, 0.4), (1.0, 2.0, 0.4)),    // two rarefactions
+            ((1.0, 3.0, 1.0), (1.0, -3.0, 1.0)),    // two shocks
+            ((0.3, 0.5, 0.02), (2.0, -1.0, 40.0)),  // shock + rarefaction
+            ((1.0, 0.0, 1000.0), (1.0, 0.0, 0.01)), // strong shock
         ];
         for gamma in [1.4, 5.0 / 3.0, 1.1] {
             for (l, r) in cases {
-                let s = solve(State::new(l.0, l.1, l.2), State::new(r.0, r.1, r.2), gamma)
-                    .unwrap();
+                let s = solve(State::new(l.0, l.1, l.2), State::new(r.0, r.1, r.2), gamma).unwrap();
                 check_jump_conditions(&s);
                 // the pressure function vanishes at p*
-                let (fl, _) = pressure_function(s.p_star, &s.left, s.left.sound_speed(gamma), gamma);
+                let (fl, _) =
+                    pressure_function(s.p_star, &s.left, s.left.sound_speed(gamma), gamma);
                 let (fr, _) =
                     pressure_function(s.p_star, &s.right, s.right.sound_speed(gamma), gamma);
                 let res = fl + fr + s.right.u - s.left.u;
@@ -495,7 +513,10 @@ mod tests {
         let ok = State::new(1.0, 0.0, 1.0);
         assert!(matches!(
             solve(State::new(-1.0, 0.0, 1.0), ok, 1.4),
-            Err(AnalysisError::BadParameter { name: "left.rho", .. })
+            Err(AnalysisError::BadParameter {
+                name: "left.rho",
+                ..
+            })
         ));
         assert!(solve(ok, ok, 1.0).is_err());
         assert!(solve(ok, State::new(1.0, f64::NAN, 1.0), 1.4).is_err());

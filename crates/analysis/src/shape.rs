@@ -65,7 +65,7 @@ pub fn gyration(x: &[f64], y: &[f64], z: Option<&[f64]>, mass: Option<&[f64]>) -
     let m = |i: usize| mass.map_or(1.0, |m| m[i]);
     let zc = |i: usize| z.map_or(0.0, |z| z[i]);
     let total: f64 = (0..n).map(m).sum();
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return Err(AnalysisError::BadParameter {
             name: "total mass",
             value: total,
@@ -154,7 +154,11 @@ mod tests {
                     let p = [
                         -half + (i as f64 + 0.5) * h,
                         -half + (j as f64 + 0.5) * h,
-                        if dim == 3 { -half + (k as f64 + 0.5) * h } else { 0.0 },
+                        if dim == 3 {
+                            -half + (k as f64 + 0.5) * h
+                        } else {
+                            0.0
+                        },
                     ];
                     if inside(&p) {
                         for d in 0..3 {
@@ -170,7 +174,13 @@ mod tests {
     #[test]
     fn two_point_example_by_hand() {
         // masses 1 at (0,0,0) and 3 at (4,0,0): cm x = 3, Rg^2 = (9 + 3)/4 = 3
-        let g = gyration(&[0.0, 4.0], &[0.0, 0.0], Some(&[0.0, 0.0]), Some(&[1.0, 3.0])).unwrap();
+        let g = gyration(
+            &[0.0, 4.0],
+            &[0.0, 0.0],
+            Some(&[0.0, 0.0]),
+            Some(&[1.0, 3.0]),
+        )
+        .unwrap();
         assert_eq!(g.center, [3.0, 0.0, 0.0]);
         assert!((g.rg * g.rg - 3.0).abs() < 1e-15);
         assert_eq!(g.tensor, [3.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
@@ -190,15 +200,27 @@ mod tests {
         let (r, a) = (0.8, 1.3);
         let disc = lattice(2, 1.0, h, |p| p[0] * p[0] + p[1] * p[1] < r * r);
         let g = gyration(&disc[0], &disc[1], None, None).unwrap();
-        assert!((g.rg - rg_disc(r)).abs() < 2e-4 * r, "{} vs {}", g.rg, rg_disc(r));
+        assert!(
+            (g.rg - rg_disc(r)).abs() < 2e-4 * r,
+            "{} vs {}",
+            g.rg,
+            rg_disc(r)
+        );
         let square = lattice(2, 0.5 * a, h * a, |_| true);
         let g = gyration(&square[0], &square[1], None, None).unwrap();
         // midpoint rule for x^2 on n cells: a^2/12 (1 - 1/n^2)
         assert!((g.rg - rg_square(a)).abs() < 1e-4 * a);
         let h = 1.0 / 60.0;
-        let ball = lattice(3, 1.0, h, |p| p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < r * r);
+        let ball = lattice(3, 1.0, h, |p| {
+            p[0] * p[0] + p[1] * p[1] + p[2] * p[2] < r * r
+        });
         let g = gyration(&ball[0], &ball[1], Some(&ball[2]), None).unwrap();
-        assert!((g.rg - rg_sphere(r)).abs() < 1e-3 * r, "{} vs {}", g.rg, rg_sphere(r));
+        assert!(
+            (g.rg - rg_sphere(r)).abs() < 1e-3 * r,
+            "{} vs {}",
+            g.rg,
+            rg_sphere(r)
+        );
         let cube = lattice(3, 0.5 * a, h * a, |_| true);
         let g = gyration(&cube[0], &cube[1], Some(&cube[2]), None).unwrap();
         assert!((g.rg - rg_cube(a)).abs() < 1e-3 * a);
@@ -231,7 +253,9 @@ mod tests {
         assert_eq!(shape_anisotropy_2d(0.2, 0.2), 0.0);
         assert_eq!(shape_anisotropy_2d(1.0, 0.0), 1.0);
         // an ellipse with semi-axes 2:1 has RMS extents 2:1 -> kappa^2 = 1/9
-        let el = lattice(2, 1.0, 1.0 / 300.0, |p| (p[0] / 0.8).powi(2) + (p[1] / 0.4).powi(2) < 1.0);
+        let el = lattice(2, 1.0, 1.0 / 300.0, |p| {
+            (p[0] / 0.8).powi(2) + (p[1] / 0.4).powi(2) < 1.0
+        });
         let g = gyration(&el[0], &el[1], None, None).unwrap();
         let v = g.legacy_vector();
         assert!((shape_anisotropy_2d(v[0], v[1]) - 1.0 / 9.0).abs() < 1e-3);
