@@ -1,0 +1,249 @@
+//! An RGB8 image buffer with the few drawing operations the renderers need: filled discs
+//! (scanline spans), rectangles, anti-aliased thick lines and bitmap text.
+
+use super::color::Rgb;
+use super::font::{glyph, CELL_W};
+
+/// An 8-bit RGB image, rows from top to bottom, 3 bytes per pixel.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RgbImage {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// `width * height * 3` bytes, row-major, top row first.
+    pub data: Vec<u8>,
+}
+
+impl RgbImage {
+    /// A `width` x `height` image filled with `background`.
+    pub fn new(width: usize, height: usize, background: Rgb) -> Self {
+        let mut img = RgbImage {
+            width,
+            height,
+            data: vec![0; width * height * 3],
+        };
+        img.clear(background);
+        img
+    }
+
+    /// Fills the whole image with one colour.
+    pub fn clear(&mut self, c: Rgb) {
+        if c[0] == c[1] && c[1] == c[2] {
+            self.data.fill(c[0]);
+        } else {
+            for px in self.data.chunks_exact_mut(3) {
+                px.copy_from_slice(&c);
+            }
+        }
+    }
+
+    /// Resizes (contents undefined afterwards; call [`RgbImage::clear`]).
+    pub fn resize(&mut self, width: usize, height: usize) {
+        self.width = width;
+        self.height = height;
+        self.data.resize(width * height * 3, 0);
+    }
+
+    /// The colour at (x, y); `None` outside the image.
+    pub fn pixel(&self, x: usize, y: usize) -> Option<Rgb> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        let i = (y * self.width + x) * 3;
+        Some([self.data[i], self.data[i + 1], self.data[i + 2]])
+    }
+
+    /// Sets (x, y) when it is inside the image.
+    #[inline]
+    pub fn put(&mut self, x: i64, y: i64, c: Rgb) {
+        if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
+            let i = (y as usize * self.width + x as usize) * 3;
+            self.data[i..i + 3].copy_from_slice(&c);
+        }
+    }
+
+    /// Mixes `c` into (x, y) with weight `alpha` in 0..=1.
+    #[inline]
+    pub fn blend(&mut self, x: i64, y: i64, c: Rgb, alpha: f64) {
+        if alpha <= 0.0 {
+            return;
+        }
+        if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
+            let i = (y as usize * self.width + x as usize) * 3;
+            let a = alpha.min(1.0);
+            for k in 0..3 {
+                let old = self.data[i + k] as f64;
+                self.data[i + k] = (old + (c[k] as f64 - old) * a + 0.5) as u8;
+            }
+        }
+    }
+
+    /// Fills the horizontal span `x0..=x1` of row `y` (clipped).
+    #[inline]
+    fn span(&mut self, y: i64, x0: i64, x1: i64, c: Rgb) {
+        if y < 0 || y as usize >= self.height {
+            return;
+        }
+        let x0 = x0.max(0);
+        let x1 = x1.min(self.width as i64 - 1);
+        if x0 > x1 {
+            return;
+        }
+        let row = y as usize * self.width;
+        let s = &mut self.data[(row + x0 as usize) * 3..(row + x1 as usize + 1) * 3];
+        for px in s.chunks_exact_mut(3) {
+            px.copy_from_slice(&c);
+        }
+    }
+
+    /// Fills a disc of radius `r` pixels centred at (`cx`, `cy`) (pixel units, y down;
+    /// pixel (i, j) covers `i..i+1`, `j..j+1`). A pixel is inside when its centre is.
+    /// Discs smaller than a pixel still set the pixel under their centre.
+    pub fn fill_disc(&mut self, cx: f64, cy: f64, r: f64, c: Rgb) {
+        if !(cx.is_finite() && cy.is_finite() && r.is_finite()) {
+            return;
+        }
+        let (w, h) = (self.width as f64, self.height as f64);
+        if cx + r < 0.0 || cy + r < 0.0 || cx - r > w || cy - r > h {
+            return;
+        }
+        let r2 = r * r;
+        let y0 = (cy - r - 0.5).ceil().max(0.0) as i64;
+        let y1 = (cy + r - 0.5).floor().min(h - 1.0) as i64;
+        let mut any = false;
+        for y in y0..=y1 {
+            let dy = y as f64 + 0.5 - cy;
+            let rem = r2 - dy * dy;
+            if rem < 0.0 {
+                continue;
+            }
+            let half = rem.sqrt();
+            let x0 = (cx - half - 0.5).ceil() as i64;
+            let x1 = (cx + half - 0.5).floor() as i64;
+            if x0 <= x1 {
+                self.span(y, x0, x1, c);
+                any = true;
+            }
+        }
+        if !any {
+            self.put(cx.floor() as i64, cy.floor() as i64, c);
+        }
+    }
+
+    /// Fills the rectangle with corners (x0, y0) and (x1, y1), both included (clipped).
+    pub fn fill_rect(&mut self, x0: i64, y0: i64, x1: i64, y1: i64, c: Rgb) {
+        for y in y0.min(y1)..=y0.max(y1) {
+            self.span(y, x0.min(x1), x0.max(x1), c);
+        }
+    }
+
+    /// One-pixel outline of a rectangle, corners included.
+    pub fn stroke_rect(&mut self, x0: i64, y0: i64, x1: i64, y1: i64, c: Rgb) {
+        self.fill_rect(x0, y0, x1, y0, c);
+        self.fill_rect(x0, y1, x1, y1, c);
+        self.fill_rect(x0, y0, x0, y1, c);
+        self.fill_rect(x1, y0, x1, y1, c);
+    }
+
+    /// An anti-aliased line of `width` pixels from (x0, y0) to (x1, y1) (pixel units,
+    /// round caps): each pixel near the segment is blended by its distance to it.
+    pub fn draw_line(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, width: f64, c: Rgb) {
+        if ![x0, y0, x1, y1, width].iter().all(|v| v.is_finite()) {
+            return;
+        }
+        let hw = 0.5 * width.max(0.5);
+        let pad = hw + 1.0;
+        let bx0 = (x0.min(x1) - pad).floor().max(0.0) as i64;
+        let by0 = (y0.min(y1) - pad).floor().max(0.0) as i64;
+        let bx1 = (x0.max(x1) + pad).ceil().min(self.width as f64 - 1.0) as i64;
+        let by1 = (y0.max(y1) + pad).ceil().min(self.height as f64 - 1.0) as i64;
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        let len2 = dx * dx + dy * dy;
+        for py in by0..=by1 {
+            let qy = py as f64 + 0.5;
+            for px in bx0..=bx1 {
+                let qx = px as f64 + 0.5;
+                let t = if len2 > 0.0 {
+                    (((qx - x0) * dx + (qy - y0) * dy) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let (ex, ey) = (qx - (x0 + t * dx), qy - (y0 + t * dy));
+                let d = (ex * ex + ey * ey).sqrt();
+                let cover = (hw + 0.5 - d).clamp(0.0, 1.0);
+                self.blend(px, py, c, cover);
+            }
+        }
+    }
+
+    /// Draws `text` with its top-left corner at (x, y), glyph pixels `scale` x `scale`.
+    pub fn draw_text(&mut self, x: i64, y: i64, text: &str, c: Rgb, scale: usize) {
+        let s = scale.max(1) as i64;
+        for (k, ch) in text.chars().enumerate() {
+            let gx = x + k as i64 * CELL_W as i64 * s;
+            for (row, bits) in glyph(ch).iter().enumerate() {
+                for col in 0..5 {
+                    if bits & (0b10000 >> col) != 0 {
+                        let px = gx + col * s;
+                        let py = y + row as i64 * s;
+                        self.fill_rect(px, py, px + s - 1, py + s - 1, c);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Draws `text` turned 90 degrees counter-clockwise (reading upwards), with the
+    /// bounding box's top-left corner at (x, y).
+    pub fn draw_text_up(&mut self, x: i64, y: i64, text: &str, c: Rgb, scale: usize) {
+        let s = scale.max(1) as i64;
+        let n = text.chars().count() as i64;
+        let total = (n * CELL_W as i64 - 1) * s;
+        for (k, ch) in text.chars().enumerate() {
+            // glyph k starts at distance k*CELL_W*s from the bottom of the box
+            let base = y + total - k as i64 * CELL_W as i64 * s;
+            for (row, bits) in glyph(ch).iter().enumerate() {
+                for col in 0..5 {
+                    if bits & (0b10000 >> col) != 0 {
+                        let px = x + row as i64 * s;
+                        let py = base - (col + 1) * s;
+                        self.fill_rect(px, py, px + s - 1, py + s - 1, c);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn disc_covers_centres_only() {
+        let mut img = RgbImage::new(20, 20, [0, 0, 0]);
+        img.fill_disc(10.0, 10.0, 3.0, [255, 0, 0]);
+        assert_eq!(img.pixel(10, 10), Some([255, 0, 0]));
+        assert_eq!(img.pixel(7, 10), Some([255, 0, 0])); // centre 7.5 is 2.5 away
+        assert_eq!(img.pixel(6, 10), Some([0, 0, 0])); // centre 6.5 is 3.5 away
+        assert_eq!(img.pixel(12, 12), Some([0, 0, 0])); // (2.5,2.5): 3.54 > 3 -> outside
+        let count = img.data.chunks(3).filter(|p| p[0] == 255).count();
+        // pixel centres at half-integers within radius 3 of (10,10): 32
+        assert_eq!(count, 32);
+        // tiny and off-image discs must not panic
+        img.fill_disc(-100.0, 5.0, 2.0, [1, 1, 1]);
+        img.fill_disc(19.9, 19.9, 0.1, [0, 255, 0]);
+        assert_eq!(img.pixel(19, 19), Some([0, 255, 0]));
+        img.fill_disc(f64::NAN, 1.0, 1.0, [1, 1, 1]);
+    }
+
+    #[test]
+    fn text_and_lines_stay_inside() {
+        let mut img = RgbImage::new(30, 12, [255, 255, 255]);
+        img.draw_text(-3, -2, "Hi 0.5", [0, 0, 0], 2);
+        img.draw_text_up(0, 0, "x", [0, 0, 0], 1);
+        img.draw_line(-5.0, -5.0, 50.0, 50.0, 3.0, [255, 0, 0]);
+        assert!(img.data.iter().any(|&b| b == 0));
+    }
+}
