@@ -143,13 +143,71 @@ const REDUCE_FNS: &[&str] = &["sum", "min", "max", "ave", "trap", "slope"];
 
 /// Thermo keywords of LAMMPS: a bare word with one of these names is asked from the host.
 pub(crate) const THERMO_KEYWORDS: &[&str] = &[
-    "step", "elapsed", "elaplong", "dt", "time", "cpu", "tpcpu", "spcpu", "cpuremain", "part",
-    "timeremain", "atoms", "temp", "press", "pe", "ke", "etotal", "enthalpy", "evdwl", "ecoul",
-    "epair", "ebond", "eangle", "edihed", "eimp", "emol", "elong", "etail", "vol", "density",
-    "lx", "ly", "lz", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "xy", "xz", "yz", "xlat", "ylat",
-    "zlat", "bonds", "angles", "dihedrals", "impropers", "pxx", "pyy", "pzz", "pxy", "pxz",
-    "pyz", "fmax", "fnorm", "nbuild", "ndanger", "cella", "cellb", "cellc", "cellalpha",
-    "cellbeta", "cellgamma",
+    "step",
+    "elapsed",
+    "elaplong",
+    "dt",
+    "time",
+    "cpu",
+    "tpcpu",
+    "spcpu",
+    "cpuremain",
+    "part",
+    "timeremain",
+    "atoms",
+    "temp",
+    "press",
+    "pe",
+    "ke",
+    "etotal",
+    "enthalpy",
+    "evdwl",
+    "ecoul",
+    "epair",
+    "ebond",
+    "eangle",
+    "edihed",
+    "eimp",
+    "emol",
+    "elong",
+    "etail",
+    "vol",
+    "density",
+    "lx",
+    "ly",
+    "lz",
+    "xlo",
+    "xhi",
+    "ylo",
+    "yhi",
+    "zlo",
+    "zhi",
+    "xy",
+    "xz",
+    "yz",
+    "xlat",
+    "ylat",
+    "zlat",
+    "bonds",
+    "angles",
+    "dihedrals",
+    "impropers",
+    "pxx",
+    "pyy",
+    "pzz",
+    "pxy",
+    "pxz",
+    "pyz",
+    "fmax",
+    "fnorm",
+    "nbuild",
+    "ndanger",
+    "cella",
+    "cellb",
+    "cellc",
+    "cellalpha",
+    "cellbeta",
+    "cellgamma",
 ];
 
 /// Per-atom quantities usable as `x` (atom style) or `x[ID]` (both styles). The last five are
@@ -159,7 +217,7 @@ pub(crate) const ATOM_VECTORS: &[&str] = &[
     "rho", "e", "cv", "de", "drho",
 ];
 
-const MAX_DEPTH: usize = 200;
+const MAX_DEPTH: usize = 100;
 
 struct Parser<'a> {
     s: &'a str,
@@ -422,13 +480,20 @@ impl Parser<'_> {
                 b')' => err(start, "unexpected ')' where a value was expected"),
                 _ => err(
                     start,
-                    format!("unexpected '{}' where a value was expected", self.peek_char()),
+                    format!(
+                        "unexpected '{}' where a value was expected",
+                        self.peek_char()
+                    ),
                 ),
             };
         }
         let name = self.ident();
         // references
-        for (prefix, kind) in [("c_", Some(RefKind::Compute)), ("f_", Some(RefKind::Fix)), ("v_", None)] {
+        for (prefix, kind) in [
+            ("c_", Some(RefKind::Compute)),
+            ("f_", Some(RefKind::Fix)),
+            ("v_", None),
+        ] {
             if let Some(id) = name.strip_prefix(prefix) {
                 if id.is_empty() {
                     return err(start, format!("'{prefix}' must be followed by a name"));
@@ -570,7 +635,7 @@ pub(crate) trait Env {
 
 /// Evaluate a parsed formula.
 pub(crate) fn eval(node: &Node, env: &mut dyn Env) -> Result<Value, ExprError> {
-    let v = ev(node, env, 0)?;
+    let v = ev(node, env)?;
     Ok(v)
 }
 
@@ -605,7 +670,11 @@ fn map2(
             if xs.len() != ys.len() {
                 return err(
                     off,
-                    format!("per-atom arrays of different lengths ({} and {})", xs.len(), ys.len()),
+                    format!(
+                        "per-atom arrays of different lengths ({} and {})",
+                        xs.len(),
+                        ys.len()
+                    ),
                 );
             }
             xs.into_iter()
@@ -727,20 +796,23 @@ fn math1(f: &str, x: f64) -> Result<f64, String> {
 fn index_of(v: Value, off: usize, what: &str) -> Result<usize, ExprError> {
     match v {
         Value::Scalar(x) if x >= 1.0 && x.fract() == 0.0 && x < 1e15 => Ok(x as usize),
-        Value::Scalar(x) => err(off, format!("{what} index must be a positive integer, got {x}")),
+        Value::Scalar(x) => err(
+            off,
+            format!("{what} index must be a positive integer, got {x}"),
+        ),
         Value::PerAtom(_) => err(off, format!("{what} index must be a single number")),
     }
 }
 
-fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> {
+fn ev(node: &Node, env: &mut dyn Env) -> Result<Value, ExprError> {
     let host = |off: usize| move |m: String| ExprError { msg: m, off };
     Ok(match node {
         Node::Num(x) => Value::Scalar(*x),
-        Node::Neg(a) => map1(ev(a, env, depth)?, 0, &|x| Ok(-x))?,
-        Node::Not(a) => map1(ev(a, env, depth)?, 0, &|x| Ok(b2f(x == 0.0)))?,
+        Node::Neg(a) => map1(ev(a, env)?, 0, &|x| Ok(-x))?,
+        Node::Not(a) => map1(ev(a, env)?, 0, &|x| Ok(b2f(x == 0.0)))?,
         Node::Bin(op, a, b, off) => {
-            let x = ev(a, env, depth)?;
-            let y = ev(b, env, depth)?;
+            let x = ev(a, env)?;
+            let y = ev(b, env)?;
             let op = *op;
             map2(x, y, *off, &|x, y| binary(op, x, y))?
         }
@@ -748,9 +820,9 @@ fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> 
             let f = *f;
             match f {
                 "ternary" => {
-                    let c = ev(&args[0], env, depth)?;
-                    let a = ev(&args[1], env, depth)?;
-                    let b = ev(&args[2], env, depth)?;
+                    let c = ev(&args[0], env)?;
+                    let a = ev(&args[1], env)?;
+                    let b = ev(&args[2], env)?;
                     match (c, a, b) {
                         (Value::Scalar(c), a, b) => {
                             if c != 0.0 {
@@ -770,7 +842,12 @@ fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> 
                                 let v = if *ci != 0.0 { pick(&a, i) } else { pick(&b, i) };
                                 match v {
                                     Some(v) => out.push(v),
-                                    None => return err(*off, "per-atom arrays of different lengths in ternary()"),
+                                    None => {
+                                        return err(
+                                            *off,
+                                            "per-atom arrays of different lengths in ternary()",
+                                        )
+                                    }
                                 }
                             }
                             Value::PerAtom(out)
@@ -778,10 +855,11 @@ fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> 
                     }
                 }
                 "random" | "normal" => {
-                    let lo = ev(&args[0], env, depth)?;
-                    let hi = ev(&args[1], env, depth)?;
-                    let seed = ev(&args[2], env, depth)?;
-                    let (Some(lo), Some(hi), Some(seed)) = (scalar(&lo), scalar(&hi), scalar(&seed))
+                    let lo = ev(&args[0], env)?;
+                    let hi = ev(&args[1], env)?;
+                    let seed = ev(&args[2], env)?;
+                    let (Some(lo), Some(hi), Some(seed)) =
+                        (scalar(&lo), scalar(&hi), scalar(&seed))
                     else {
                         return err(*off, format!("{f}() arguments must be single numbers"));
                     };
@@ -789,32 +867,44 @@ fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> 
                         return err(*off, format!("{f}() seed must be a positive integer"));
                     }
                     let normal = f == "normal";
-                    let n = if env.style() == Style::Atom { Some(env.natoms()) } else { None };
+                    let n = if env.style() == Style::Atom {
+                        Some(env.natoms())
+                    } else {
+                        None
+                    };
                     let one = |env: &mut dyn Env| -> Result<f64, ExprError> {
                         let u = env.random(seed, normal).map_err(host(*off))?;
-                        Ok(if normal { lo + hi * u } else { lo + (hi - lo) * u })
+                        Ok(if normal {
+                            lo + hi * u
+                        } else {
+                            lo + (hi - lo) * u
+                        })
                     };
                     match n {
                         None => Value::Scalar(one(env)?),
-                        Some(n) => Value::PerAtom((0..n).map(|_| one(env)).collect::<Result<_, _>>()?),
+                        Some(n) => {
+                            Value::PerAtom((0..n).map(|_| one(env)).collect::<Result<_, _>>()?)
+                        }
                     }
                 }
                 "stagger" | "logfreq" | "stride" => {
                     let mut a = [0.0; 3];
                     for (k, n) in args.iter().enumerate() {
-                        a[k] = scalar(&ev(n, env, depth)?)
-                            .ok_or_else(|| ExprError { msg: format!("{f}() arguments must be single numbers"), off: *off })?;
+                        a[k] = scalar(&ev(n, env)?).ok_or_else(|| ExprError {
+                            msg: format!("{f}() arguments must be single numbers"),
+                            off: *off,
+                        })?;
                     }
                     let step = env.thermo("step").map_err(host(*off))?;
                     Value::Scalar(timestep_fn(f, step, a).map_err(host(*off))?)
                 }
                 _ if args.len() == 1 => {
-                    let x = ev(&args[0], env, depth)?;
+                    let x = ev(&args[0], env)?;
                     map1(x, *off, &|x| math1(f, x))?
                 }
                 _ => {
-                    let x = ev(&args[0], env, depth)?;
-                    let y = ev(&args[1], env, depth)?;
+                    let x = ev(&args[0], env)?;
+                    let y = ev(&args[1], env)?;
                     map2(x, y, *off, &|x, y| {
                         Ok(match f {
                             "atan2" => x.atan2(y),
@@ -838,14 +928,14 @@ fn ev(node: &Node, env: &mut dyn Env, depth: usize) -> Result<Value, ExprError> 
             if !ATOM_VECTORS.contains(&field.as_str()) {
                 return err(*off, format!("unknown atom value '{field}[]'"));
             }
-            let i = index_of(ev(idx, env, depth)?, *off, "atom ID")?;
+            let i = index_of(ev(idx, env)?, *off, "atom ID")?;
             Value::Scalar(env.atom_value(field, i as i64).map_err(host(*off))?)
         }
         Node::Var(name, off) => env.var(name).map_err(host(*off))?,
         Node::Ref(kind, id, idx, off) => {
             let mut ii = Vec::new();
             for n in idx {
-                ii.push(index_of(ev(n, env, depth)?, *off, "reference")?);
+                ii.push(index_of(ev(n, env)?, *off, "reference")?);
             }
             env.reference(*kind, id, &ii).map_err(host(*off))?
         }
@@ -882,7 +972,9 @@ fn name_value(name: &str, off: usize, env: &mut dyn Env) -> Result<Value, ExprEr
     if is_atom_vec {
         return err(
             off,
-            format!("per-atom value '{name}' in an equal-style formula (use {name}[ID] for one atom)"),
+            format!(
+                "per-atom value '{name}' in an equal-style formula (use {name}[ID] for one atom)"
+            ),
         );
     }
     err(
@@ -1063,7 +1155,8 @@ pub(crate) fn eval_boolean(text: &str) -> Result<bool, ExprError> {
                 return err(start, format!("unexpected '{c}' in condition"));
             }
             let w = &self.s[start..self.i];
-            let numeric = w.starts_with(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+'))
+            let numeric = w
+                .starts_with(|c: char| c.is_ascii_digit() || matches!(c, '.' | '-' | '+'))
                 && !w.chars().any(|c| c.is_alphabetic() && c != 'e' && c != 'E');
             Ok(match w.parse::<f64>() {
                 Ok(x) if numeric => B::Num(x),
@@ -1094,7 +1187,11 @@ pub(crate) fn eval_boolean(text: &str) -> Result<bool, ExprError> {
             }
         }
     }
-    let mut p = P { s: text, i: 0, depth: 0 };
+    let mut p = P {
+        s: text,
+        i: 0,
+        depth: 0,
+    };
     let v = p.expr(0)?;
     p.ws();
     if p.i < text.len() {
@@ -1103,6 +1200,9 @@ pub(crate) fn eval_boolean(text: &str) -> Result<bool, ExprError> {
     }
     match v {
         B::Num(x) => Ok(x != 0.0),
-        B::Str(s) => err(0, format!("condition '{s}' is a string, not a number or comparison")),
+        B::Str(s) => err(
+            0,
+            format!("condition '{s}' is a string, not a number or comparison"),
+        ),
     }
 }

@@ -102,14 +102,16 @@ pub fn format_f64(fmt: &str, x: f64) -> Result<String, String> {
         }
         // length modifiers are accepted and ignored (everything is a double here)
         while let Some(&(_, m)) = it.peek() {
-            if matches!(m, 'l' | 'h' | 'L' | 'q' | 'j' | 'z' | 't') {
+            if matches!(m, 'l' | 'h' | 'L' | 'j' | 'z' | 't') {
                 it.next();
             } else {
                 break;
             }
         }
         let Some((_, cv)) = it.next() else {
-            return Err(format!("incomplete conversion at the end of format '{fmt}'"));
+            return Err(format!(
+                "incomplete conversion at the end of format '{fmt}'"
+            ));
         };
         if !matches!(cv, 'e' | 'E' | 'f' | 'F' | 'g' | 'G' | 'd' | 'i') {
             return Err(format!(
@@ -321,9 +323,9 @@ mod tests {
 
     #[test]
     fn width_and_flags() {
-        assert_eq!(f("%10.4g", 3.14159265), "     3.142");
-        assert_eq!(f("%-10.4g|", 3.14159265), "3.142     |");
-        assert_eq!(f("%010.3f", -3.14159), "-00003.142");
+        assert_eq!(f("%10.4g", 1.23456789), "     1.235");
+        assert_eq!(f("%-10.4g|", 1.23456789), "1.235     |");
+        assert_eq!(f("%010.3f", -1.23456), "-00001.235");
         assert_eq!(f("%+.2f", 1.0), "+1.00");
         assert_eq!(f("% .2f", 1.0), " 1.00");
         assert_eq!(f("%+ .1f", 1.0), "+1.0");

@@ -44,7 +44,9 @@ impl Command {
     pub fn arg(&self, i: usize, what: &str) -> Result<&Word> {
         self.words.get(i + 1).ok_or_else(|| {
             let last = &self.words[self.words.len() - 1];
-            let end = last.loc.shifted(last.text.chars().count() + 2 * last.quoted as usize);
+            let end = last
+                .loc
+                .shifted(last.text.chars().count() + 2 * last.quoted as usize);
             ScriptError::at(
                 &end,
                 format!("{}: missing argument {} ({what})", self.name(), i + 1),
@@ -92,7 +94,11 @@ impl Command {
         parse_number(&w.text).ok_or_else(|| {
             ScriptError::at(
                 &w.loc,
-                format!("{}: expected a number for {what}, found '{}'", self.name(), w.text),
+                format!(
+                    "{}: expected a number for {what}, found '{}'",
+                    self.name(),
+                    w.text
+                ),
             )
         })
     }
@@ -103,7 +109,11 @@ impl Command {
         w.text.parse::<i64>().map_err(|_| {
             ScriptError::at(
                 &w.loc,
-                format!("{}: expected an integer for {what}, found '{}'", self.name(), w.text),
+                format!(
+                    "{}: expected an integer for {what}, found '{}'",
+                    self.name(),
+                    w.text
+                ),
             )
         })
     }
@@ -184,7 +194,11 @@ pub trait Host {
         kind: RefKind,
         id: &str,
     ) -> Result<Vec<f64>> {
-        let k = if kind == RefKind::Compute { "compute" } else { "fix" };
+        let k = if kind == RefKind::Compute {
+            "compute"
+        } else {
+            "fix"
+        };
         Err(ScriptError::new(format!("{k} '{id}' has no global vector")))
     }
 
@@ -239,6 +253,7 @@ struct Frame {
 }
 
 const MAX_NESTING: usize = 64;
+const MAX_VAR_NESTING: usize = 32;
 
 /// The LAMMPS-language interpreter: variables, output, the include stack and control flow.
 #[derive(Debug)]
@@ -288,7 +303,9 @@ impl Interpreter {
             )));
         }
         if values.is_empty() {
-            return Err(ScriptError::new(format!("-var {name}: needs at least one value")));
+            return Err(ScriptError::new(format!(
+                "-var {name}: needs at least one value"
+            )));
         }
         self.vars.map.insert(
             name.to_string(),
@@ -408,12 +425,20 @@ impl Interpreter {
     /// Substitute `${name}`, `$x` and `$(expr)` in `text` now (for `fix print` strings and
     /// the like). Quoted parts are left alone, as in a script line.
     pub fn substitute(&mut self, text: &str, host: &mut dyn Host) -> Result<String> {
-        let l = Logical::from_str(text, Origin::Source(Arc::new(Source::new("<string>", text))));
+        let l = Logical::from_str(
+            text,
+            Origin::Source(Arc::new(Source::new("<string>", text))),
+        );
         Ok(crate::substitute::substitute(self, &l, host)?.0.text)
     }
 
     /// Like [`Interpreter::substitute`], with error locations relative to `at`.
-    pub fn substitute_at(&mut self, text: &str, at: &Location, host: &mut dyn Host) -> Result<String> {
+    pub fn substitute_at(
+        &mut self,
+        text: &str,
+        at: &Location,
+        host: &mut dyn Host,
+    ) -> Result<String> {
         let l = Logical::from_str(text, Origin::Derived(at.clone()));
         Ok(crate::substitute::substitute(self, &l, host)?.0.text)
     }
@@ -431,7 +456,12 @@ impl Interpreter {
     }
 
     /// Evaluate a formula written at `at` (errors point into it).
-    pub fn evaluate_at(&mut self, formula: &str, at: &Location, host: &mut dyn Host) -> Result<f64> {
+    pub fn evaluate_at(
+        &mut self,
+        formula: &str,
+        at: &Location,
+        host: &mut dyn Host,
+    ) -> Result<f64> {
         match self.eval_immediate(formula, host) {
             Ok(x) => Ok(x),
             Err(e) => Err(ScriptError::at(
@@ -494,7 +524,11 @@ impl Interpreter {
 
     // ----- internals -----
 
-    pub(crate) fn eval_immediate(&mut self, text: &str, host: &mut dyn Host) -> Result<f64, ExprError> {
+    pub(crate) fn eval_immediate(
+        &mut self,
+        text: &str,
+        host: &mut dyn Host,
+    ) -> Result<f64, ExprError> {
         let e = expr::parse(text)?;
         match self.eval_node(&e, Style::Equal, host)? {
             Value::Scalar(x) => Ok(x),
@@ -505,7 +539,12 @@ impl Interpreter {
         }
     }
 
-    fn eval_node(&mut self, e: &Expr, style: Style, host: &mut dyn Host) -> Result<Value, ExprError> {
+    fn eval_node(
+        &mut self,
+        e: &Expr,
+        style: Style,
+        host: &mut dyn Host,
+    ) -> Result<Value, ExprError> {
         let root = e.root.clone();
         let mut env = EvalEnv {
             interp: self,
@@ -531,7 +570,9 @@ impl Interpreter {
             ))),
             Var::Internal(x) => Ok(format::g15(x)),
             Var::Format { var, fmt } => {
-                let x = self.var_value(&var, Style::Equal, host).map_err(ScriptError::new)?;
+                let x = self
+                    .var_value(&var, Style::Equal, host)
+                    .map_err(ScriptError::new)?;
                 let Value::Scalar(x) = x else {
                     return Err(ScriptError::new(format!(
                         "format variable '{name}': '{var}' is not equal-style"
@@ -540,7 +581,9 @@ impl Interpreter {
                 format::format_f64(&fmt, x).map_err(ScriptError::new)
             }
             _ => {
-                let x = self.var_value(name, Style::Equal, host).map_err(ScriptError::new)?;
+                let x = self
+                    .var_value(name, Style::Equal, host)
+                    .map_err(ScriptError::new)?;
                 match x {
                     Value::Scalar(x) => Ok(format::g15(x)),
                     Value::PerAtom(_) => Err(ScriptError::new(format!(
@@ -552,7 +595,12 @@ impl Interpreter {
     }
 
     /// Value of `v_name` in a formula of the given style.
-    fn var_value(&mut self, name: &str, style: Style, host: &mut dyn Host) -> Result<Value, String> {
+    fn var_value(
+        &mut self,
+        name: &str,
+        style: Style,
+        host: &mut dyn Host,
+    ) -> Result<Value, String> {
         let Some(v) = self.vars.map.get_mut(name) else {
             return Err(format!("undefined variable '{name}'"));
         };
@@ -583,7 +631,7 @@ impl Interpreter {
                         chain[start..].join(" -> ")
                     ));
                 }
-                if self.eval_stack.len() >= MAX_NESTING {
+                if self.eval_stack.len() >= MAX_VAR_NESTING {
                     return Err("variables nested too deeply".into());
                 }
                 self.eval_stack.push(name.to_string());
@@ -602,9 +650,7 @@ impl Interpreter {
                 let t = self.retrieve(name, host).map_err(|e| e.message)?;
                 match parse_number(&t) {
                     Some(x) => Ok(Value::Scalar(x)),
-                    None => Err(format!(
-                        "variable '{name}' has the non-numeric value '{t}'"
-                    )),
+                    None => Err(format!("variable '{name}' has the non-numeric value '{t}'")),
                 }
             }
         }
@@ -612,7 +658,10 @@ impl Interpreter {
 
     fn next_random(&mut self, seed: f64, normal: bool) -> f64 {
         let key = seed as u64;
-        let state = self.rng.entry(key).or_insert(key.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xD1B5_4A32_D192_ED03);
+        let state = self
+            .rng
+            .entry(key)
+            .or_insert(key.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xD1B5_4A32_D192_ED03);
         let mut uniform = || {
             // splitmix64
             *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -654,7 +703,9 @@ impl Interpreter {
                 cmd.expect_args(1, 2)?;
                 let f = &cmd.words[1];
                 if cmd.args().len() == 2 && cmd.words[2].text != "append" {
-                    return Err(cmd.error_at(1, "log: expected 'append' or nothing after the file name"));
+                    return Err(
+                        cmd.error_at(1, "log: expected 'append' or nothing after the file name")
+                    );
                 }
                 if f.text == "none" {
                     self.out.close_log();
@@ -662,7 +713,9 @@ impl Interpreter {
                 }
                 self.out
                     .open_log(Path::new(&f.text), cmd.args().len() == 2)
-                    .map_err(|e| ScriptError::at(&f.loc, format!("cannot open log file '{}': {e}", f.text)))
+                    .map_err(|e| {
+                        ScriptError::at(&f.loc, format!("cannot open log file '{}': {e}", f.text))
+                    })
             }
             "echo" => {
                 cmd.expect_args(1, 1)?;
@@ -691,16 +744,12 @@ impl Interpreter {
     }
 
     fn cmd_variable(&mut self, cmd: &Command) -> Result<()> {
-        cmd.expect_args(2, usize::MAX).or_else(|e| {
-            if cmd.args().len() == 1 {
-                Err(ScriptError::at(
-                    cmd.loc(),
-                    "variable: expected a name and a style (variable NAME STYLE ARGS...)",
-                ))
-            } else {
-                Err(e)
-            }
-        })?;
+        if cmd.args().len() < 2 {
+            return Err(ScriptError::at(
+                cmd.loc(),
+                "variable: expected a name and a style (variable NAME STYLE ARGS...)",
+            ));
+        }
         let name = cmd.words[1].text.clone();
         let style = cmd.words[2].text.as_str();
         if !valid_name(&name) {
@@ -720,10 +769,17 @@ impl Interpreter {
             } else {
                 ""
             };
-            let loc = if nargs > n { &cmd.words[3 + n].loc } else { cmd.loc() };
+            let loc = if nargs > n {
+                &cmd.words[3 + n].loc
+            } else {
+                cmd.loc()
+            };
             Err(ScriptError::at(
                 loc,
-                format!("variable {style}: expected {n} value{}, found {nargs}{hint}", if n == 1 { "" } else { "s" }),
+                format!(
+                    "variable {style}: expected {n} value{}, found {nargs}{hint}",
+                    if n == 1 { "" } else { "s" }
+                ),
             ))
         };
         let values: Vec<String> = cmd.words[3..].iter().map(|w| w.text.clone()).collect();
@@ -738,7 +794,10 @@ impl Interpreter {
                     return Ok(());
                 }
                 if nargs == 0 {
-                    return Err(ScriptError::at(cmd.loc(), format!("variable {style}: expected at least 1 value, found 0")));
+                    return Err(ScriptError::at(
+                        cmd.loc(),
+                        format!("variable {style}: expected at least 1 value, found 0"),
+                    ));
                 }
                 if style == "world" && nargs != 1 {
                     return Err(cmd.error_at(3, "variable world: expected 1 value (one per partition; this program runs 1 partition)"));
@@ -752,19 +811,35 @@ impl Interpreter {
                 let pad = values.last().is_some_and(|v| v == "pad");
                 let nums = &values[..values.len() - pad as usize];
                 if nums.is_empty() || nums.len() > 2 {
-                    return Err(ScriptError::at(cmd.loc(), format!("variable {style}: expected N or N1 N2 (and optional pad)")));
+                    return Err(ScriptError::at(
+                        cmd.loc(),
+                        format!("variable {style}: expected N or N1 N2 (and optional pad)"),
+                    ));
                 }
                 let mut ints = Vec::new();
                 for (k, t) in nums.iter().enumerate() {
                     ints.push(t.parse::<i64>().map_err(|_| {
-                        cmd.error_at(2 + k, format!("variable {style}: expected an integer, found '{t}'"))
+                        cmd.error_at(
+                            2 + k,
+                            format!("variable {style}: expected an integer, found '{t}'"),
+                        )
                     })?);
                 }
-                let (first, last) = if ints.len() == 1 { (1, ints[0]) } else { (ints[0], ints[1]) };
+                let (first, last) = if ints.len() == 1 {
+                    (1, ints[0])
+                } else {
+                    (ints[0], ints[1])
+                };
                 if last < first || (ints.len() == 1 && last < 1) {
-                    return Err(cmd.error_at(2, format!("variable {style}: empty loop {first}..{last}")));
+                    return Err(
+                        cmd.error_at(2, format!("variable {style}: empty loop {first}..{last}"))
+                    );
                 }
-                Var::Loop { last, at: first, pad: pad as usize }
+                Var::Loop {
+                    last,
+                    at: first,
+                    pad: pad as usize,
+                }
             }
             "string" | "getenv" | "equal" | "atom" | "internal" | "format" => {
                 exactly(if style == "format" { 2 } else { 1 })?;
@@ -779,8 +854,11 @@ impl Interpreter {
                 if let Some(old) = exists {
                     if old != want {
                         return Err(cmd.error_at(
-                            1,
-                            format!("cannot redefine {} variable '{name}' as {style} style", old.name()),
+                            0,
+                            format!(
+                                "cannot redefine {} variable '{name}' as {style} style",
+                                old.name()
+                            ),
                         ));
                     }
                 }
@@ -794,7 +872,10 @@ impl Interpreter {
                         cache: None,
                     },
                     VarStyle::Internal => Var::Internal(parse_number(&v).ok_or_else(|| {
-                        cmd.error_at(2, format!("variable internal: expected a number, found '{v}'"))
+                        cmd.error_at(
+                            2,
+                            format!("variable internal: expected a number, found '{v}'"),
+                        )
                     })?),
                     _ => {
                         let fmt = values[1].clone();
@@ -804,7 +885,10 @@ impl Interpreter {
                 }
             }
             "file" | "atomfile" | "python" | "timer" | "vector" => {
-                return Err(cmd.error_at(1, format!("valid LAMMPS command we do not support: variable {style}")))
+                return Err(cmd.error_at(
+                    1,
+                    format!("valid LAMMPS command we do not support: variable {style}"),
+                ))
             }
             other => {
                 return Err(cmd.error_at(1, format!("unknown variable style '{other}'")));
@@ -891,11 +975,23 @@ impl Interpreter {
     fn cmd_if(&mut self, cmd: &Command, host: &mut dyn Host) -> Result<()> {
         let a = cmd.args();
         if a.is_empty() {
-            return Err(ScriptError::at(cmd.loc(), "if: expected a condition (if COND then CMD ...)"));
+            return Err(ScriptError::at(
+                cmd.loc(),
+                "if: expected a condition (if COND then CMD ...)",
+            ));
         }
         if a.len() < 2 || a[1].text != "then" {
-            let loc = a.get(1).map_or_else(|| a[0].loc.shifted(a[0].text.chars().count() + 2 * a[0].quoted as usize), |w| w.loc.clone());
-            return Err(ScriptError::at(&loc, "if: expected 'then' after the condition"));
+            let loc = a.get(1).map_or_else(
+                || {
+                    a[0].loc
+                        .shifted(a[0].text.chars().count() + 2 * a[0].quoted as usize)
+                },
+                |w| w.loc.clone(),
+            );
+            return Err(ScriptError::at(
+                &loc,
+                "if: expected 'then' after the condition",
+            ));
         }
         // branches: (condition word or None for else, commands)
         let mut branches: Vec<(Option<&Word>, Vec<&Word>)> = vec![(Some(&a[0]), Vec::new())];
@@ -955,8 +1051,12 @@ impl Interpreter {
     fn cmd_include(&mut self, cmd: &Command, host: &mut dyn Host) -> Result<()> {
         cmd.expect_args(1, 1)?;
         let w = &cmd.words[1];
-        let text = std::fs::read_to_string(&w.text)
-            .map_err(|e| ScriptError::at(&w.loc, format!("include: cannot open file '{}': {e}", w.text)))?;
+        let text = std::fs::read_to_string(&w.text).map_err(|e| {
+            ScriptError::at(
+                &w.loc,
+                format!("include: cannot open file '{}': {e}", w.text),
+            )
+        })?;
         self.run_source(Arc::new(Source::new(&w.text, &text)), host)
     }
 
@@ -969,11 +1069,17 @@ impl Interpreter {
         let target = &cmd.words[1];
         let label = cmd.words.get(2).map(|w| (w.text.clone(), w.loc.clone()));
         let Some(frame) = self.frames.last_mut() else {
-            return Err(ScriptError::at(cmd.loc(), "jump: no input file is being read"));
+            return Err(ScriptError::at(
+                cmd.loc(),
+                "jump: no input file is being read",
+            ));
         };
         if target.text != "SELF" && target.text != *frame.src.name {
             let text = std::fs::read_to_string(&target.text).map_err(|e| {
-                ScriptError::at(&target.loc, format!("jump: cannot open file '{}': {e}", target.text))
+                ScriptError::at(
+                    &target.loc,
+                    format!("jump: cannot open file '{}': {e}", target.text),
+                )
             })?;
             frame.src = Arc::new(Source::new(&target.text, &text));
         }
@@ -1022,24 +1128,45 @@ impl Interpreter {
                     return Err(cmd.error_at(0, "shell mv: expected an old and a new name"));
                 }
                 if let Err(e) = std::fs::rename(rest[0], rest[1]) {
-                    warn(&mut self.out, format!("shell mv {} {}: {e}", rest[0], rest[1]));
+                    warn(
+                        &mut self.out,
+                        format!("shell mv {} {}: {e}", rest[0], rest[1]),
+                    );
                 }
             }
             "putenv" => {
                 for (k, kv) in rest.iter().enumerate() {
                     match kv.split_once('=') {
                         Some((key, val)) if !key.is_empty() => std::env::set_var(key, val),
-                        _ => return Err(cmd.error_at(k + 1, format!("shell putenv: expected NAME=VALUE, found '{kv}'"))),
+                        _ => {
+                            return Err(cmd.error_at(
+                                k + 1,
+                                format!("shell putenv: expected NAME=VALUE, found '{kv}'"),
+                            ))
+                        }
                     }
                 }
             }
             _ => {
                 let line = a.join(" ");
                 self.out.flush();
-                match std::process::Command::new("sh").arg("-c").arg(&line).status() {
+                match std::process::Command::new("sh")
+                    .arg("-c")
+                    .arg(&line)
+                    .status()
+                {
                     Ok(s) if s.success() => {}
-                    Ok(s) => warn(&mut self.out, format!("shell command '{line}' returned with non-zero status {}", s.code().unwrap_or(-1))),
-                    Err(e) => warn(&mut self.out, format!("shell command '{line}' could not run: {e}")),
+                    Ok(s) => warn(
+                        &mut self.out,
+                        format!(
+                            "shell command '{line}' returned with non-zero status {}",
+                            s.code().unwrap_or(-1)
+                        ),
+                    ),
+                    Err(e) => warn(
+                        &mut self.out,
+                        format!("shell command '{line}' could not run: {e}"),
+                    ),
                 }
             }
         }
@@ -1095,16 +1222,24 @@ impl Env for EvalEnv<'_> {
         .map_err(|e| e.message)
     }
     fn atom_value(&mut self, field: &str, id: i64) -> Result<f64, String> {
-        self.host.atom_value(self.interp, field, id).map_err(|e| e.message)
+        self.host
+            .atom_value(self.interp, field, id)
+            .map_err(|e| e.message)
     }
     fn atom_vector(&mut self, field: &str) -> Result<Vec<f64>, String> {
-        self.host.atom_vector(self.interp, field).map_err(|e| e.message)
+        self.host
+            .atom_vector(self.interp, field)
+            .map_err(|e| e.message)
     }
     fn group(&mut self, name: &str, args: &[&str]) -> Result<f64, String> {
-        self.host.group_function(self.interp, name, args).map_err(|e| e.message)
+        self.host
+            .group_function(self.interp, name, args)
+            .map_err(|e| e.message)
     }
     fn global_vector(&mut self, kind: RefKind, id: &str) -> Result<Vec<f64>, String> {
-        self.host.global_vector(self.interp, kind, id).map_err(|e| e.message)
+        self.host
+            .global_vector(self.interp, kind, id)
+            .map_err(|e| e.message)
     }
     fn random(&mut self, seed: f64, normal: bool) -> Result<f64, String> {
         Ok(self.interp.next_random(seed, normal))

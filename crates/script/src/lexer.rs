@@ -328,14 +328,20 @@ mod tests {
         assert_eq!(all("a # c &\nb"), vec!["a "]);
         assert_eq!(all("x\r\ny\r\n"), vec!["x", "y"]);
         assert_eq!(all("a &"), vec!["a"]);
-        assert_eq!(all("p \"\"\"one\ntwo\"\"\" x"), vec!["p \"\"\"one\ntwo\"\"\" x"]);
+        assert_eq!(
+            all("p \"\"\"one\ntwo\"\"\" x"),
+            vec!["p \"\"\"one\ntwo\"\"\" x"]
+        );
     }
 
     #[test]
     fn comments_respect_quotes() {
         assert_eq!(all("a 'b # c' # d"), vec!["a 'b # c' "]);
         assert_eq!(all("a \"it's # x\" #y"), vec!["a \"it's # x\" "]);
-        assert_eq!(all("a \"\"\" \" # \"\"\" # z"), vec!["a \"\"\" \" # \"\"\" "]);
+        assert_eq!(
+            all("a \"\"\" \" # \"\"\" # z"),
+            vec!["a \"\"\" \" # \"\"\" "]
+        );
         assert_eq!(all("# all"), vec![""]);
     }
 
@@ -347,7 +353,10 @@ mod tests {
         strip_comment(&mut l);
         let w = split_words(&l).unwrap();
         let t: Vec<_> = w.iter().map(|w| w.text.as_str()).collect();
-        assert_eq!(t, ["fix", "p", "all", "print", "1", "${a} b", "file", "x y"]);
+        assert_eq!(
+            t,
+            ["fix", "p", "all", "print", "1", "${a} b", "file", "x y"]
+        );
         assert_eq!((w[1].loc.line, w[1].loc.col), (1, 6));
         assert_eq!((w[5].loc.line, w[5].loc.col), (1, 20));
         assert_eq!((w[5].content_loc.col), 21);
