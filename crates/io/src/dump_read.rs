@@ -234,6 +234,7 @@ impl<R: BufRead> DumpReader<R> {
                     }
                 }
                 let mut t = [0.0; 3];
+                #[allow(clippy::needless_range_loop)] // axis indexes lo, hi and t alike
                 for axis in 0..3 {
                     self.expect_line("a box bounds line")?;
                     let toks: Vec<String> =

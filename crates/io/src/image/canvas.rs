@@ -72,16 +72,17 @@ impl RgbImage {
         if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
             let i = (y as usize * self.width + x as usize) * 3;
             let a = alpha.min(1.0);
-            for k in 0..3 {
-                let old = self.data[i + k] as f64;
-                self.data[i + k] = (old + (c[k] as f64 - old) * a + 0.5) as u8;
+            for (dst, &src) in self.data[i..i + 3].iter_mut().zip(&c) {
+                let old = *dst as f64;
+                *dst = (old + (src as f64 - old) * a + 0.5) as u8;
             }
         }
     }
 
-    /// Fills the horizontal span `x0..=x1` of row `y` (clipped).
+    /// Fills the horizontal span `x0..=x1` of row `y` (clipped) from `pat`, the colour
+    /// repeated 16 times (see [`pattern`]).
     #[inline]
-    fn span(&mut self, y: i64, x0: i64, x1: i64, c: Rgb) {
+    fn span_pat(&mut self, y: i64, x0: i64, x1: i64, pat: &[u8; 48]) {
         if y < 0 || y as usize >= self.height {
             return;
         }
@@ -92,9 +93,18 @@ impl RgbImage {
         }
         let row = y as usize * self.width;
         let s = &mut self.data[(row + x0 as usize) * 3..(row + x1 as usize + 1) * 3];
-        for px in s.chunks_exact_mut(3) {
-            px.copy_from_slice(&c);
+        let mut chunks = s.chunks_exact_mut(48);
+        for ch in &mut chunks {
+            ch.copy_from_slice(pat);
         }
+        let rem = chunks.into_remainder();
+        let k = rem.len();
+        rem.copy_from_slice(&pat[..k]);
+    }
+
+    #[inline]
+    fn span(&mut self, y: i64, x0: i64, x1: i64, c: Rgb) {
+        self.span_pat(y, x0, x1, &pattern(c));
     }
 
     /// Fills a disc of radius `r` pixels centred at (`cx`, `cy`) (pixel units, y down;
@@ -109,8 +119,11 @@ impl RgbImage {
             return;
         }
         let r2 = r * r;
-        let y0 = (cy - r - 0.5).ceil().max(0.0) as i64;
-        let y1 = (cy + r - 0.5).floor().min(h - 1.0) as i64;
+        let pat = pattern(c);
+        // floor/ceil by hand: without SSE4.1 the std ones are library calls, and this
+        // loop runs once per row of every disc
+        let y0 = ceil_i(cy - r - 0.5).max(0);
+        let y1 = floor_i(cy + r - 0.5).min(self.height as i64 - 1);
         let mut any = false;
         for y in y0..=y1 {
             let dy = y as f64 + 0.5 - cy;
@@ -119,15 +132,15 @@ impl RgbImage {
                 continue;
             }
             let half = rem.sqrt();
-            let x0 = (cx - half - 0.5).ceil() as i64;
-            let x1 = (cx + half - 0.5).floor() as i64;
+            let x0 = ceil_i(cx - half - 0.5);
+            let x1 = floor_i(cx + half - 0.5);
             if x0 <= x1 {
-                self.span(y, x0, x1, c);
+                self.span_pat(y, x0, x1, &pat);
                 any = true;
             }
         }
         if !any {
-            self.put(cx.floor() as i64, cy.floor() as i64, c);
+            self.put(floor_i(cx), floor_i(cy), c);
         }
     }
 
@@ -216,6 +229,38 @@ impl RgbImage {
     }
 }
 
+/// `floor(v)` as an integer, for |v| well inside the i64 range (callers clip first).
+#[inline]
+fn floor_i(v: f64) -> i64 {
+    let t = v as i64;
+    if (t as f64) > v {
+        t - 1
+    } else {
+        t
+    }
+}
+
+/// `ceil(v)` as an integer, for |v| well inside the i64 range.
+#[inline]
+fn ceil_i(v: f64) -> i64 {
+    let t = v as i64;
+    if (t as f64) < v {
+        t + 1
+    } else {
+        t
+    }
+}
+
+/// The colour repeated 16 times, for filling spans 16 pixels at a time.
+#[inline]
+fn pattern(c: Rgb) -> [u8; 48] {
+    let mut p = [0u8; 48];
+    for px in p.chunks_exact_mut(3) {
+        px.copy_from_slice(&c);
+    }
+    p
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -244,6 +289,6 @@ mod tests {
         img.draw_text(-3, -2, "Hi 0.5", [0, 0, 0], 2);
         img.draw_text_up(0, 0, "x", [0, 0, 0], 1);
         img.draw_line(-5.0, -5.0, 50.0, 50.0, 3.0, [255, 0, 0]);
-        assert!(img.data.iter().any(|&b| b == 0));
+        assert!(img.data.contains(&0));
     }
 }
