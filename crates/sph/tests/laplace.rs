@@ -74,3 +74,122 @@ fn static_droplet_laplace_2d() {
     );
     assert!((dp - exact).abs() < 0.03 * exact, "Δp = {dp}, σ/R = {exact}");
 }
+
+/// Square → circle (2-D): a square of side a = 0.4 of phase 2 in phase 1 (equal ρ, η; the
+/// reference's square_to_sphere parameters: c = 10, η = 0.05, γ = 7, α = 0.2), relaxed for
+/// t = 1 (about one damping time R²/ν = 1.0). Law: the equilibrium shape is the circle of the
+/// same area, R = √(A/π) with A = N dx². Measured R = √2·Rg (uniform disc, Rg² = R²/2).
+/// Tolerance 1 %: the square itself has √2·Rg = 1.023 R, so the test fails unless the shape
+/// relaxed; the lattice discretisation of the disc changes Rg by O(dx/R)² ≈ 0.1 %.
+#[test]
+fn square_relaxes_to_circle_2d() {
+    let nx = 50;
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let mut sim = lattice_box(2, [1.0, 1.0, 0.0], dx, 2, [Boundary::Periodic; 3]);
+    for i in 0..sim.particles.n_local() {
+        let x = sim.particles.x[i];
+        if (x.x - 0.5).abs() < 0.2 && (x.y - 0.5).abs() < 0.2 {
+            sim.particles.kind[i] = 2;
+        }
+    }
+    let ph = Phase { rho0: 1.0, c0: 10.0, eta: 0.05, gamma: 7.0, pb: 0.0 };
+    let alpha = 0.2;
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
+    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
+    set_phase_density(&mut sim, 1, 1.0, dx);
+    set_phase_density(&mut sim, 2, 1.0, dx);
+    integrate_all(&mut sim);
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, 0.05),
+        timestep::capillary(dx, 1.0, alpha),
+        timestep::acoustic(dx, 10.0),
+    ]);
+    let rg = |s: &Simulation| {
+        let p = &s.particles;
+        let (xs, ys): (Vec<f64>, Vec<f64>) = (0..p.n_local())
+            .filter(|&i| p.kind[i] == 2)
+            .map(|i| (p.x[i].x, p.x[i].y))
+            .unzip();
+        (meniscus_analysis::shape::gyration(&xs, &ys, None, None).unwrap().rg, xs.len())
+    };
+    let (rg0, n) = rg(&sim);
+    let r_exact = (n as f64 * dx * dx / std::f64::consts::PI).sqrt();
+    let nsteps = (1.0 / sim.dt).round() as u64;
+    sim.run(nsteps, &mut NoHooks).unwrap();
+    let (rg1, _) = rg(&sim);
+    let r = 2f64.sqrt() * rg1;
+    println!(
+        "square→circle: √2·Rg from {:.5} to {r:.5}, √(A/π) = {r_exact:.5} (error {:.2} %)",
+        2f64.sqrt() * rg0,
+        100.0 * (r - r_exact).abs() / r_exact
+    );
+    assert!((r - r_exact).abs() < 0.01 * r_exact);
+}
+
+/// Cube → sphere (3-D): a cube of side 0.4 relaxes to a sphere; the pressure jump between
+/// inside (r < R − h) and outside (r > R + h) is Δp = 2σ/R, R = (3V/4π)^{1/3}, V = N dx³.
+/// Small resolution: dx = 1/20, R/dx ≈ 5, periodic box 0.8³, 4096 particles. The viscosity
+/// (η = 0.2, four times the reference's) damps the n = 2 shape oscillation within t ≈ R²/ν
+/// = 0.3, and Δp is time-averaged over t ∈ [0.3, 0.6]. Tolerance 5 %: a static sphere at
+/// this resolution gives −3.3 % (and −0.3 % at R/dx = 7.5: `cargo run --release -p sph
+/// --example laplace3d -- 24 0.6`), the error of a kernel 3dx wide on a radius of 5dx.
+#[test]
+fn cube_relaxes_to_sphere_3d() {
+    let nx = 20;
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let mut sim = lattice_box(3, [0.8, 0.8, 0.8], dx, 2, [Boundary::Periodic; 3]);
+    let c = DVec3::splat(0.4);
+    for i in 0..sim.particles.n_local() {
+        let d = sim.particles.x[i] - c;
+        if d.x.abs() < 0.2 && d.y.abs() < 0.2 && d.z.abs() < 0.2 {
+            sim.particles.kind[i] = 2;
+        }
+    }
+    let n2 = sim.particles.kind.iter().filter(|&&k| k == 2).count();
+    let r0 = (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    let ph = Phase { rho0: 1.0, c0: 10.0, eta: 0.2, gamma: 1.0, pb: 0.0 };
+    let alpha = 0.2;
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
+    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
+    set_phase_density(&mut sim, 1, 1.0, dx);
+    set_phase_density(&mut sim, 2, 1.0, dx);
+    integrate_all(&mut sim);
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, ph.eta),
+        timestep::capillary(dx, 1.0, alpha),
+        timestep::acoustic(dx, 10.0),
+    ]);
+    let nsteps = (0.6 / sim.dt).round() as u64;
+    let start = (0.3 / sim.dt).round() as u64;
+    let (mut sum, mut cnt) = (0.0, 0.0);
+    let mut hooks = EachStep(|s: &Simulation| {
+        if s.step > start {
+            let p = &s.particles;
+            // centre of mass of the droplet (it may drift)
+            let (mut cm, mut k) = (DVec3::ZERO, 0.0);
+            for i in 0..p.n_local() {
+                if p.kind[i] == 2 {
+                    cm += p.x[i];
+                    k += 1.0;
+                }
+            }
+            let cm = cm / k;
+            let inside = mean_pressure(s, ph, |i| (p.x[i] - cm).length() < r0 - h);
+            let outside = mean_pressure(s, ph, |i| (p.x[i] - cm).length() > r0 + h);
+            sum += inside - outside;
+            cnt += 1.0;
+        }
+    });
+    sim.run(nsteps, &mut hooks).unwrap();
+    let dp = sum / cnt;
+    let exact = 2.0 * alpha / r0;
+    println!(
+        "cube→sphere: R = {r0:.4} (R/dx = {:.1}), Δp = {dp:.4} vs 2σ/R = {exact:.4} (error {:.2} %), mean neighbours {:.1}",
+        r0 / dx,
+        100.0 * (dp - exact).abs() / exact,
+        sim.neighbor_list().mean_neighbors()
+    );
+    assert!((dp - exact).abs() < 0.05 * exact, "Δp = {dp}, 2σ/R = {exact}");
+}
