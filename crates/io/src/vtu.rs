@@ -250,16 +250,7 @@ pub fn frame_fields<'a>(frame: &Frame<'a>) -> Result<([&'a [f64]; 3], Vec<VtuFie
             continue;
         }
         let name = c.name;
-        // candidate triples this column could start
-        let mut triple: Option<(&'a str, [String; 3])> = None;
-        if let Some(p) = name.strip_suffix('x').filter(|p| !p.is_empty()) {
-            triple = Some((p, [format!("{p}x"), format!("{p}y"), format!("{p}z")]));
-        } else if let Some(s) = name.strip_prefix('x').filter(|s| !s.is_empty()) {
-            triple = Some((name, [format!("x{s}"), format!("y{s}"), format!("z{s}")]));
-        } else if let Some(p) = name.strip_suffix("[1]") {
-            triple = Some((p, [format!("{p}[1]"), format!("{p}[2]"), format!("{p}[3]")]));
-        }
-        if let Some((vname, names)) = triple {
+        if let Some((vname, names)) = triple_of(name) {
             let a = float(&names[0]);
             let b = float(&names[1]);
             let cz = float(&names[2]);
@@ -270,6 +261,12 @@ pub fn frame_fields<'a>(frame: &Frame<'a>) -> Result<([&'a [f64]; 3], Vec<VtuFie
                             used[j] = true;
                         }
                     }
+                    let vname = frame
+                        .columns
+                        .iter()
+                        .find(|c| c.name == names[0])
+                        .map(|c| vname_in(c.name, &vname))
+                        .unwrap_or(name);
                     fields.push(VtuField::Vector {
                         name: vname,
                         data: [a, b, cz.unwrap_or(&[])],
@@ -282,6 +279,44 @@ pub fn frame_fields<'a>(frame: &Frame<'a>) -> Result<([&'a [f64]; 3], Vec<VtuFie
         fields.push(VtuField::Scalar { name, data: c.data });
     }
     Ok((points, fields))
+}
+
+/// The vector a column name belongs to, if its name fits a pattern: (vector name, the
+/// three member names). `vx`/`vy`/`vz` -> `v`; `xs`/`ys`/`zs` -> `xs`; `c_a[1..3]` -> `c_a`.
+fn triple_of(name: &str) -> Option<(String, [String; 3])> {
+    for axis in ['x', 'y', 'z'] {
+        if let Some(p) = name.strip_suffix(axis).filter(|p| !p.is_empty()) {
+            return Some((
+                p.to_string(),
+                [format!("{p}x"), format!("{p}y"), format!("{p}z")],
+            ));
+        }
+        if let Some(s) = name.strip_prefix(axis).filter(|s| !s.is_empty()) {
+            return Some((
+                format!("x{s}"),
+                [format!("x{s}"), format!("y{s}"), format!("z{s}")],
+            ));
+        }
+    }
+    for n in ["[1]", "[2]", "[3]"] {
+        if let Some(p) = name.strip_suffix(n) {
+            return Some((
+                p.to_string(),
+                [format!("{p}[1]"), format!("{p}[2]"), format!("{p}[3]")],
+            ));
+        }
+    }
+    None
+}
+
+/// `vname` as a slice of the borrowed column name `first` (the x member), so that the
+/// field can borrow it: `vx` -> `v`, `xs` -> `xs`, `c_a[1]` -> `c_a`.
+fn vname_in<'a>(first: &'a str, vname: &str) -> &'a str {
+    if first.starts_with(vname) {
+        &first[..vname.len()]
+    } else {
+        first
+    }
 }
 
 /// Writes one frame as `.vtu` (see [`frame_fields`] for the column grouping), with its
@@ -370,8 +405,8 @@ mod tests {
             .int("id", &ids)
             .float("x", &a)
             .float("y", &a)
-            .float("vx", &a)
             .float("vy", &a)
+            .float("vx", &a)
             .float("c_g[1]", &a)
             .float("c_g[2]", &a)
             .float("c_g[3]", &a)
