@@ -11,7 +11,7 @@
 //! | [`gif_anim`] | animated GIF from RGB frames | |
 //! | [`vtu`] | ParaView `.vtu` (raw appended binary) + `.pvd` series | |
 //! | [`plot`] | PNG line plots of time series | [`columns`] (`fix print`, `fix ave/time` files) |
-//! | [`format`] | C `%g` / `%e` number formatting | |
+//! | [`format`](mod@format) | C `%g` / `%e` number formatting | |
 #![warn(missing_docs)]
 
 pub mod columns;
