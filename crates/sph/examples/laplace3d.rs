@@ -21,7 +21,11 @@ fn main() {
     let c = DVec3::splat(l / 2.0);
     for x in lat.points(DVec3::ZERO, DVec3::splat(l), 3, [false; 3]) {
         let d = x - c;
-        let inside = if cube { d.abs().max_element() < 0.2 } else { d.length() < r0 };
+        let inside = if cube {
+            d.abs().max_element() < 0.2
+        } else {
+            d.length() < r0
+        };
         let kind = if inside { 2 } else { 1 };
         let mut p = ParticleInit::new(x, kind, 0);
         p.rho = 1.0;
@@ -29,28 +33,90 @@ fn main() {
         sim.add_particle(p).unwrap();
     }
     let n2 = sim.particles.kind.iter().filter(|&&k| k == 2).count();
-    let r0 = if cube { (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt() } else { r0 };
+    let r0 = if cube {
+        (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt()
+    } else {
+        r0
+    };
     let styles = [
-        StyleEntry { kind: StyleKind::RhoSumMultiphase, every: 1 },
-        StyleEntry { kind: StyleKind::ColorGradient, every: 1 },
-        StyleEntry { kind: StyleKind::TaitWaterMultiphase, every: 0 },
-        StyleEntry { kind: StyleKind::SurfaceTension, every: 0 },
+        StyleEntry {
+            kind: StyleKind::RhoSumMultiphase,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::ColorGradient,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::TaitWaterMultiphase,
+            every: 0,
+        },
+        StyleEntry {
+            kind: StyleKind::SurfaceTension,
+            every: 0,
+        },
     ];
     let mut ff = ForceField::new(3, 2, &styles).unwrap();
     for (i, j) in [(1, 1), (1, 2), (2, 2)] {
-        ff.set_coeff(StyleKind::RhoSumMultiphase, i, j, Coeff::RhoSumMultiphase { h }).unwrap();
-        ff.set_coeff(StyleKind::ColorGradient, i, j, Coeff::ColorGradient { h, alpha: if i != j { alpha } else { 0.0 } }).unwrap();
-        ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, Coeff::TaitWaterMultiphase { rho0: 1.0, c0: 10.0, eta, gamma: 1.0, h, pb: 0.0 }).unwrap();
-        ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h }).unwrap();
+        ff.set_coeff(
+            StyleKind::RhoSumMultiphase,
+            i,
+            j,
+            Coeff::RhoSumMultiphase { h },
+        )
+        .unwrap();
+        ff.set_coeff(
+            StyleKind::ColorGradient,
+            i,
+            j,
+            Coeff::ColorGradient {
+                h,
+                alpha: if i != j { alpha } else { 0.0 },
+            },
+        )
+        .unwrap();
+        ff.set_coeff(
+            StyleKind::TaitWaterMultiphase,
+            i,
+            j,
+            Coeff::TaitWaterMultiphase {
+                rho0: 1.0,
+                c0: 10.0,
+                eta,
+                gamma: 1.0,
+                h,
+                pb: 0.0,
+            },
+        )
+        .unwrap();
+        ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h })
+            .unwrap();
     }
     sim.forcefield = Some(ff);
-    sim.add_fix(NamedFix { id: "i".into(), group: 1, fix: Fix::Meso });
-    sim.dt = timestep::min_of(&[timestep::viscous(dx, 1.0, eta), timestep::capillary(dx, 1.0, alpha), timestep::acoustic(dx, 10.0)]);
+    sim.add_fix(NamedFix {
+        id: "i".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, eta),
+        timestep::capillary(dx, 1.0, alpha),
+        timestep::acoustic(dx, 10.0),
+    ]);
     let n = (t_end / sim.dt).round() as u64;
     let t0 = std::time::Instant::now();
-    struct Avg { c: DVec3, r0: f64, h: f64, half: u64, sum: f64, k: f64 }
+    struct Avg {
+        c: DVec3,
+        r0: f64,
+        h: f64,
+        half: u64,
+        sum: f64,
+        k: f64,
+    }
     impl Hooks for Avg {
-        fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> { Err("none".into()) }
+        fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
+            Err("none".into())
+        }
         fn end_of_step(&mut self, sim: &Simulation) -> sph::Result<Control> {
             if sim.step > self.half {
                 let p = &sim.particles;
@@ -58,8 +124,14 @@ fn main() {
                 for i in 0..p.n_local() {
                     let r = (p.x[i] - self.c).length();
                     let pr = 100.0 * p.rho[i];
-                    if r < self.r0 - self.h { pin += pr; nin += 1.0; }
-                    if r > self.r0 + self.h { pout += pr; nout += 1.0; }
+                    if r < self.r0 - self.h {
+                        pin += pr;
+                        nin += 1.0;
+                    }
+                    if r > self.r0 + self.h {
+                        pout += pr;
+                        nout += 1.0;
+                    }
                 }
                 self.sum += pin / nin - pout / nout;
                 self.k += 1.0;
@@ -67,7 +139,14 @@ fn main() {
             Ok(Control::Continue)
         }
     }
-    let mut avg = Avg { c, r0, h, half: n / 2, sum: 0.0, k: 0.0 };
+    let mut avg = Avg {
+        c,
+        r0,
+        h,
+        half: n / 2,
+        sum: 0.0,
+        k: 0.0,
+    };
     sim.run(n, &mut avg).unwrap();
     let wall = t0.elapsed().as_secs_f64();
     let p = &sim.particles;

@@ -41,17 +41,40 @@ fn poiseuille_matches_series() {
     let h = 3.0 * dx;
     let (rho, nu, force, c0) = (1000.0, 1e-6, 1e-4, 1.25e-4);
     let eta = rho * nu;
-    let mut sim = lattice_box(2, [nx as f64 * dx, 2.0 * l, 0.0], dx, 1, [Boundary::Periodic; 3]);
-    let ph = Phase { rho0: rho, c0, eta, gamma: 1.0, pb: 0.0 };
+    let mut sim = lattice_box(
+        2,
+        [nx as f64 * dx, 2.0 * l, 0.0],
+        dx,
+        1,
+        [Boundary::Periodic; 3],
+    );
+    let ph = Phase {
+        rho0: rho,
+        c0,
+        eta,
+        gamma: 1.0,
+        pb: 0.0,
+    };
     multiphase_stack(&mut sim, h, &[ph], &[vec![0.0; 2], vec![0.0; 2]], false);
     set_phase_density(&mut sim, 1, rho, dx);
     integrate_all(&mut sim);
     sim.add_fix(NamedFix {
         id: "body".into(),
         group: 1,
-        fix: Fix::AddForce { f: [Value::Field(FieldId(0)), Value::Const(0.0), Value::Const(0.0)], region: None },
+        fix: Fix::AddForce {
+            f: [
+                Value::Field(FieldId(0)),
+                Value::Const(0.0),
+                Value::Const(0.0),
+            ],
+            region: None,
+        },
     });
-    sim.add_fix(NamedFix { id: "2d".into(), group: 1, fix: Fix::Enforce2d });
+    sim.add_fix(NamedFix {
+        id: "2d".into(),
+        group: 1,
+        fix: Fix::Enforce2d,
+    });
     sim.dt = timestep::min_of(&[timestep::viscous(dx, rho, eta), timestep::acoustic(dx, c0)]);
     let t_end = 1.0;
     let n = (t_end / sim.dt).round() as u64;
@@ -112,11 +135,29 @@ fn heat_conduction_erf_profile() {
     }
     assert_eq!(sim.particles.n_local(), 1000);
     sim.type_mass[1] = Some(1e-5);
-    let mut ff = ForceField::new(2, 1, &[StyleEntry { kind: StyleKind::HeatConduction, every: 0 }]).unwrap();
+    let mut ff = ForceField::new(
+        2,
+        1,
+        &[StyleEntry {
+            kind: StyleKind::HeatConduction,
+            every: 0,
+        }],
+    )
+    .unwrap();
     let d = 1e-4;
-    ff.set_coeff(StyleKind::HeatConduction, 1, 1, Coeff::HeatConduction { d, h: 0.02 }).unwrap();
+    ff.set_coeff(
+        StyleKind::HeatConduction,
+        1,
+        1,
+        Coeff::HeatConduction { d, h: 0.02 },
+    )
+    .unwrap();
     sim.forcefield = Some(ff);
-    sim.add_fix(NamedFix { id: "s".into(), group: 1, fix: Fix::MesoStationary });
+    sim.add_fix(NamedFix {
+        id: "s".into(),
+        group: 1,
+        fix: Fix::MesoStationary,
+    });
     sim.dt = 0.025;
     let e0: f64 = sim.particles.e.iter().sum();
     sim.run(160, &mut NoHooks).unwrap();
@@ -128,7 +169,11 @@ fn heat_conduction_erf_profile() {
         let want = 1.5 + 0.5 * heat::erf((p.x[i].x - 0.495) / (4.0 * d * t).sqrt());
         err = err.max((p.e[i] - want).abs());
     }
-    println!("heat: t = {t}, L∞ error {:.3} % of ΔT, Σe drift {:.2e}", 100.0 * err, (e1 - e0) / e0);
+    println!(
+        "heat: t = {t}, L∞ error {:.3} % of ΔT, Σe drift {:.2e}",
+        100.0 * err,
+        (e1 - e0) / e0
+    );
     assert!(err < 0.01);
     assert!(((e1 - e0) / e0).abs() < 1e-12);
 }
@@ -145,7 +190,12 @@ fn heat_conduction_erf_profile() {
 fn shock_tube_plateaus() {
     let lo = DVec3::new(-100.0, -4.0, -0.1);
     let hi = DVec3::new(150.0, 4.0, 0.1);
-    let domain = Domain::new(2, lo, hi, [Boundary::Shrink, Boundary::Periodic, Boundary::Periodic]);
+    let domain = Domain::new(
+        2,
+        lo,
+        hi,
+        [Boundary::Shrink, Boundary::Periodic, Boundary::Periodic],
+    );
     let mut sim = Simulation::new(domain.clone(), 2, true).unwrap();
     let lat = Lattice::new(LatticeStyle::Sq, 1.0, true, 2);
     for x in lat.points(lo, hi, 2, [false; 3]) {
@@ -158,25 +208,55 @@ fn shock_tube_plateaus() {
     sim.type_mass[1] = Some(1.0);
     sim.type_mass[2] = Some(0.25);
     let styles = [
-        StyleEntry { kind: StyleKind::RhoSum, every: 1 },
-        StyleEntry { kind: StyleKind::IdealGas, every: 0 },
+        StyleEntry {
+            kind: StyleKind::RhoSum,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::IdealGas,
+            every: 0,
+        },
     ];
     let mut ff = ForceField::new(2, 2, &styles).unwrap();
     for (i, j) in [(1, 1), (1, 2), (2, 2)] {
-        ff.set_coeff(StyleKind::RhoSum, i, j, Coeff::RhoSum { h: 4.0 }).unwrap();
-        ff.set_coeff(StyleKind::IdealGas, i, j, Coeff::IdealGas { alpha: 0.75, h: 4.0 }).unwrap();
+        ff.set_coeff(StyleKind::RhoSum, i, j, Coeff::RhoSum { h: 4.0 })
+            .unwrap();
+        ff.set_coeff(
+            StyleKind::IdealGas,
+            i,
+            j,
+            Coeff::IdealGas {
+                alpha: 0.75,
+                h: 4.0,
+            },
+        )
+        .unwrap();
     }
     sim.forcefield = Some(ff);
-    sim.add_fix(NamedFix { id: "i".into(), group: 1, fix: Fix::Meso });
+    sim.add_fix(NamedFix {
+        id: "i".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
     sim.add_fix(NamedFix {
         id: "y".into(),
         group: 1,
-        fix: Fix::SetForce { f: [None, Some(Value::Const(0.0)), Some(Value::Const(0.0))], region: None },
+        fix: Fix::SetForce {
+            f: [None, Some(Value::Const(0.0)), Some(Value::Const(0.0))],
+            region: None,
+        },
     });
     sim.dt = 0.05;
-    let e0: f64 = (0..sim.particles.n_local()).map(|i| sim.particles.e[i]).sum();
+    let e0: f64 = (0..sim.particles.n_local())
+        .map(|i| sim.particles.e[i])
+        .sum();
     sim.run(400, &mut NoHooks).unwrap();
-    let exact = riemann::solve(riemann::State::new(1.0, 0.0, 1.0), riemann::State::new(0.25, 0.0, 0.25), 1.4).unwrap();
+    let exact = riemann::solve(
+        riemann::State::new(1.0, 0.0, 1.0),
+        riemann::State::new(0.25, 0.0, 0.25),
+        1.4,
+    )
+    .unwrap();
     let t = sim.time;
     let p = &sim.particles;
     let contact = exact.u_star * t;
@@ -190,7 +270,10 @@ fn shock_tube_plateaus() {
     };
     let h = 4.0;
     let mean = |a: f64, b: f64, f: &dyn Fn(usize) -> f64| {
-        let v: Vec<f64> = (0..p.n_local()).filter(|&i| p.x[i].x > a && p.x[i].x < b).map(f).collect();
+        let v: Vec<f64> = (0..p.n_local())
+            .filter(|&i| p.x[i].x > a && p.x[i].x < b)
+            .map(f)
+            .collect();
         v.iter().sum::<f64>() / v.len() as f64
     };
     let pressure = |i: usize| 0.4 * p.rho[i] * p.e[i] / p.mass[i];
@@ -198,7 +281,9 @@ fn shock_tube_plateaus() {
     let rho_r = mean(contact + 2.0 * h, shock - 2.0 * h, &|i| p.rho[i]);
     let u = mean(tail + 2.0 * h, shock - 2.0 * h, &|i| p.v[i].x);
     let pr = mean(tail + 2.0 * h, shock - 2.0 * h, &pressure);
-    let ke: f64 = (0..p.n_local()).map(|i| 0.5 * p.mass[i] * p.v[i].length_squared()).sum();
+    let ke: f64 = (0..p.n_local())
+        .map(|i| 0.5 * p.mass[i] * p.v[i].length_squared())
+        .sum();
     let e1: f64 = p.e[..p.n_local()].iter().sum();
     println!(
         "shock tube t = {t}: ρ*L {rho_l:.4} ({:.4}), ρ*R {rho_r:.4} ({:.4}), u* {u:.4} ({:.4}), p* {pr:.4} ({:.4}); energy drift {:.2e}",

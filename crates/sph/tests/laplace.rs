@@ -38,7 +38,13 @@ fn static_droplet_laplace_2d() {
             sim.particles.kind[i] = 2;
         }
     }
-    let ph = Phase { rho0: 1.0, c0: 10.0, eta: 0.05, gamma: 1.0, pb: 0.0 };
+    let ph = Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta: 0.05,
+        gamma: 1.0,
+        pb: 0.0,
+    };
     let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
     multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
     set_phase_density(&mut sim, 1, 1.0, dx);
@@ -72,7 +78,10 @@ fn static_droplet_laplace_2d() {
         100.0 * (dp - exact).abs() / exact,
         0.05 * umax / alpha
     );
-    assert!((dp - exact).abs() < 0.03 * exact, "Δp = {dp}, σ/R = {exact}");
+    assert!(
+        (dp - exact).abs() < 0.03 * exact,
+        "Δp = {dp}, σ/R = {exact}"
+    );
 }
 
 /// Square → circle (2-D): a square of side a = 0.4 of phase 2 in phase 1 (equal ρ, η; the
@@ -93,7 +102,13 @@ fn square_relaxes_to_circle_2d() {
             sim.particles.kind[i] = 2;
         }
     }
-    let ph = Phase { rho0: 1.0, c0: 10.0, eta: 0.05, gamma: 7.0, pb: 0.0 };
+    let ph = Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta: 0.05,
+        gamma: 7.0,
+        pb: 0.0,
+    };
     let alpha = 0.2;
     let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
     multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
@@ -111,7 +126,12 @@ fn square_relaxes_to_circle_2d() {
             .filter(|&i| p.kind[i] == 2)
             .map(|i| (p.x[i].x, p.x[i].y))
             .unzip();
-        (meniscus_analysis::shape::gyration(&xs, &ys, None, None).unwrap().rg, xs.len())
+        (
+            meniscus_analysis::shape::gyration(&xs, &ys, None, None)
+                .unwrap()
+                .rg,
+            xs.len(),
+        )
     };
     let (rg0, n) = rg(&sim);
     let r_exact = (n as f64 * dx * dx / std::f64::consts::PI).sqrt();
@@ -149,7 +169,13 @@ fn cube_relaxes_to_sphere_3d() {
     }
     let n2 = sim.particles.kind.iter().filter(|&&k| k == 2).count();
     let r0 = (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
-    let ph = Phase { rho0: 1.0, c0: 10.0, eta: 0.2, gamma: 1.0, pb: 0.0 };
+    let ph = Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta: 0.2,
+        gamma: 1.0,
+        pb: 0.0,
+    };
     let alpha = 0.2;
     let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
     multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
@@ -191,5 +217,8 @@ fn cube_relaxes_to_sphere_3d() {
         100.0 * (dp - exact).abs() / exact,
         sim.neighbor_list().mean_neighbors()
     );
-    assert!((dp - exact).abs() < 0.05 * exact, "Δp = {dp}, 2σ/R = {exact}");
+    assert!(
+        (dp - exact).abs() < 0.05 * exact,
+        "Δp = {dp}, 2σ/R = {exact}"
+    );
 }

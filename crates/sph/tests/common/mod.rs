@@ -6,12 +6,26 @@ use sph::lattice::{Lattice, LatticeStyle};
 use sph::*;
 
 /// A periodic box `[0, l]^d` filled with a lattice of spacing `dx` (origin ½), all of type 1.
-pub fn lattice_box(dim: usize, l: [f64; 3], dx: f64, ntypes: u32, boundary: [Boundary; 3]) -> Simulation {
+pub fn lattice_box(
+    dim: usize,
+    l: [f64; 3],
+    dx: f64,
+    ntypes: u32,
+    boundary: [Boundary; 3],
+) -> Simulation {
     let hi = DVec3::new(l[0], l[1], if dim == 3 { l[2] } else { 1e-3 });
-    let lo = if dim == 3 { DVec3::ZERO } else { DVec3::new(0.0, 0.0, -1e-3) };
+    let lo = if dim == 3 {
+        DVec3::ZERO
+    } else {
+        DVec3::new(0.0, 0.0, -1e-3)
+    };
     let domain = Domain::new(dim, lo, hi, boundary);
     let mut sim = Simulation::new(domain, ntypes, false).unwrap();
-    let style = if dim == 2 { LatticeStyle::Sq } else { LatticeStyle::Sc };
+    let style = if dim == 2 {
+        LatticeStyle::Sq
+    } else {
+        LatticeStyle::Sc
+    };
     let mut lat = Lattice::new(style, dx, false, dim);
     lat.origin = [0.5, 0.5, if dim == 3 { 0.5 } else { 0.0 }];
     let closed = [false; 3];
@@ -33,33 +47,80 @@ pub struct Phase {
 
 /// The reference's multiphase stack with cutoff `h`, surface tension `alpha[i][j]` (1-based
 /// types; `alpha[0]` unused), per-type phases.
-pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &[Vec<f64>], surface: bool) {
+pub fn multiphase_stack(
+    sim: &mut Simulation,
+    h: f64,
+    phases: &[Phase],
+    alpha: &[Vec<f64>],
+    surface: bool,
+) {
     let nt = sim.ntypes;
     let mut styles = vec![
-        StyleEntry { kind: StyleKind::RhoSumMultiphase, every: 1 },
-        StyleEntry { kind: StyleKind::TaitWaterMultiphase, every: 0 },
+        StyleEntry {
+            kind: StyleKind::RhoSumMultiphase,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::TaitWaterMultiphase,
+            every: 0,
+        },
     ];
     if surface {
-        styles.insert(1, StyleEntry { kind: StyleKind::ColorGradient, every: 1 });
-        styles.push(StyleEntry { kind: StyleKind::SurfaceTension, every: 0 });
+        styles.insert(
+            1,
+            StyleEntry {
+                kind: StyleKind::ColorGradient,
+                every: 1,
+            },
+        );
+        styles.push(StyleEntry {
+            kind: StyleKind::SurfaceTension,
+            every: 0,
+        });
     }
     let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).unwrap();
     for i in 1..=nt {
         for j in i..=nt {
             let (a, b) = (phases[i as usize - 1], phases[j as usize - 1]);
-            let eta = if a.eta + b.eta > 0.0 { 2.0 * a.eta * b.eta / (a.eta + b.eta) } else { 0.0 };
-            ff.set_coeff(StyleKind::RhoSumMultiphase, i, j, Coeff::RhoSumMultiphase { h }).unwrap();
+            let eta = if a.eta + b.eta > 0.0 {
+                2.0 * a.eta * b.eta / (a.eta + b.eta)
+            } else {
+                0.0
+            };
+            ff.set_coeff(
+                StyleKind::RhoSumMultiphase,
+                i,
+                j,
+                Coeff::RhoSumMultiphase { h },
+            )
+            .unwrap();
             ff.set_coeff(
                 StyleKind::TaitWaterMultiphase,
                 i,
                 j,
-                Coeff::TaitWaterMultiphase { rho0: a.rho0, c0: a.c0, eta, gamma: a.gamma, h, pb: a.pb },
+                Coeff::TaitWaterMultiphase {
+                    rho0: a.rho0,
+                    c0: a.c0,
+                    eta,
+                    gamma: a.gamma,
+                    h,
+                    pb: a.pb,
+                },
             )
             .unwrap();
             if surface {
-                ff.set_coeff(StyleKind::ColorGradient, i, j, Coeff::ColorGradient { h, alpha: alpha[i as usize][j as usize] })
+                ff.set_coeff(
+                    StyleKind::ColorGradient,
+                    i,
+                    j,
+                    Coeff::ColorGradient {
+                        h,
+                        alpha: alpha[i as usize][j as usize],
+                    },
+                )
+                .unwrap();
+                ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h })
                     .unwrap();
-                ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h }).unwrap();
             }
         }
     }
@@ -80,7 +141,11 @@ pub fn set_phase_density(sim: &mut Simulation, kind: u32, rho: f64, dx: f64) {
 
 /// `fix meso` on everything.
 pub fn integrate_all(sim: &mut Simulation) {
-    sim.add_fix(NamedFix { id: "integrate".into(), group: 1, fix: Fix::Meso });
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
 }
 
 /// Total momentum Σ m v of owned particles.
@@ -92,7 +157,9 @@ pub fn momentum(sim: &Simulation) -> DVec3 {
 /// Largest speed.
 pub fn max_speed(sim: &Simulation) -> f64 {
     let p = &sim.particles;
-    (0..p.n_local()).map(|i| p.v[i].length()).fold(0.0, f64::max)
+    (0..p.n_local())
+        .map(|i| p.v[i].length())
+        .fold(0.0, f64::max)
 }
 
 /// Hooks that call a closure after every step.
