@@ -136,6 +136,35 @@ fn main() {
                 self.sum += pin / nin - pout / nout;
                 self.k += 1.0;
             }
+            if sim.step.is_multiple_of(100) {
+                let p = &sim.particles;
+                let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
+                for i in 0..p.n_local() {
+                    let r = (p.x[i] - self.c).length();
+                    let pr = 100.0 * p.rho[i];
+                    if r < self.r0 - self.h {
+                        pin += pr;
+                        nin += 1.0;
+                    }
+                    if r > self.r0 + self.h {
+                        pout += pr;
+                        nout += 1.0;
+                    }
+                }
+                let (mut p2, mut n2) = (0.0, 0.0);
+                for i in 0..p.n_local() {
+                    if (p.x[i] - self.c).length() > self.r0 + 2.0 * self.h {
+                        p2 += 100.0 * p.rho[i];
+                        n2 += 1.0;
+                    }
+                }
+                eprintln!(
+                    "t {:.3} dp(R±h) {:.4} dp(out R+2h) {:.4} (inside n={nin}, far n={n2})",
+                    sim.time,
+                    pin / nin - pout / nout,
+                    pin / nin - p2 / n2
+                );
+            }
             Ok(Control::Continue)
         }
     }

@@ -13,6 +13,7 @@
 //! (reference-physics.md §7); here ghosts are refreshed after each pass.
 
 use crate::error::{Result, SphError};
+use crate::fused::FusedPair;
 use crate::kernel::{Kernel, KernelFn};
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
@@ -473,6 +474,81 @@ impl ForceField {
         self.table.iter().map(|e| e.cut2).fold(0.0, f64::max).sqrt()
     }
 
+    /// Per-type Tait parameters of `sph/taitwater/multiphase`.
+    pub fn multiphase_types(&self) -> &[Option<TaitType>] {
+        &self.mp_types
+    }
+
+    /// The table of the fused multiphase passes, when every style is a quintic multiphase
+    /// style and every pair uses one cutoff for all its terms (see [`crate::fused`]).
+    pub fn fused_table(&self) -> Option<Vec<FusedPair>> {
+        let allowed = [
+            StyleKind::RhoSumMultiphase,
+            StyleKind::ColorGradient,
+            StyleKind::TaitWaterMultiphase,
+            StyleKind::SurfaceTension,
+            StyleKind::HeatConductionMultiphase,
+            StyleKind::HeatConductionPhaseChange,
+        ];
+        if self.styles.iter().any(|s| !allowed.contains(&s.kind)) {
+            return None;
+        }
+        let kernel = Kernel::Quintic.in_dim(self.dim);
+        let mut out = Vec::with_capacity(self.table.len());
+        for e in &self.table {
+            let mut hs: Vec<f64> = Vec::new();
+            if e.rho_h > 0.0 {
+                hs.push(e.rho_h);
+            }
+            if let Some((h, _)) = e.colour {
+                hs.push(h);
+            }
+            if e.surface_h > 0.0 {
+                hs.push(e.surface_h);
+            }
+            if let Some((_, h)) = e.multiphase {
+                hs.push(h);
+            }
+            if let Some((_, h, _)) = e.heat_mp {
+                hs.push(h);
+            }
+            if hs.is_empty() {
+                out.push(FusedPair {
+                    inv_h: 1e300,
+                    ..FusedPair::default()
+                });
+                continue;
+            }
+            let h = hs[0];
+            if hs.iter().any(|&x| x != h) {
+                return None;
+            }
+            let hd = if self.dim == 2 { h * h } else { h * h * h };
+            out.push(FusedPair {
+                h2: h * h,
+                inv_h: 1.0 / h,
+                w_norm: if e.rho_h > 0.0 { kernel.norm / hd } else { 0.0 },
+                f_norm: 9.0 * kernel.norm / (hd * h * h),
+                rho: e.rho_h > 0.0,
+                alpha: e.colour.map(|c| c.1).unwrap_or(0.0),
+                eta: e.multiphase.map(|m| m.0),
+                surface: e.surface_h > 0.0,
+                heat: e.heat_mp.map(|(k, _, c)| (k, c)),
+            });
+        }
+        Some(out)
+    }
+
+    /// Whether the force field has a colour-gradient style.
+    pub fn has_colour(&self) -> bool {
+        self.style(StyleKind::ColorGradient).is_some()
+    }
+
+    /// Whether the force field has a surface-tension style.
+    pub fn has_surface(&self) -> bool {
+        self.style(StyleKind::SurfaceTension).is_some()
+    }
+
     fn style(&self, k: StyleKind) -> Option<StyleEntry> {
         self.styles.iter().copied().find(|s| s.kind == k)
     }
@@ -488,12 +564,12 @@ impl ForceField {
 
     /// Whether a density sum runs at `step`.
     pub fn density_due(&self, step: u64) -> bool {
-        matches!(self.density_sum(), Some((_, n)) if n != 0 && step % n == 0)
+        matches!(self.density_sum(), Some((_, n)) if n != 0 && step.is_multiple_of(n))
     }
 
     /// Whether the colour gradient is recomputed at `step`.
     pub fn colour_due(&self, step: u64) -> bool {
-        matches!(self.style(StyleKind::ColorGradient), Some(s) if s.every != 0 && step % s.every == 0)
+        matches!(self.style(StyleKind::ColorGradient), Some(s) if s.every != 0 && step.is_multiple_of(s.every))
     }
 
     /// Whether a type takes part in a style that divides by its density (all but `sph/heatconduction`).

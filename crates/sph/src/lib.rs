@@ -10,10 +10,12 @@
 //! [`Simulation`], gives it particles, a [`ForceField`] and fixes, and drives it with
 //! [`Simulation::run`], observing it through [`Hooks`].
 
+pub mod cases;
 pub mod domain;
 pub mod error;
 pub mod fixes;
 pub mod forcefield;
+pub mod fused;
 pub mod groups;
 pub mod halo;
 pub mod kernel;

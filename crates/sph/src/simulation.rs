@@ -12,6 +12,7 @@ use crate::domain::{Boundary, Domain};
 use crate::error::{Result, SphError};
 use crate::fixes::{Fix, MesoQuantity, NamedFix, Value};
 use crate::forcefield::{ForceField, Scratch};
+use crate::fused::{self, FusedPair, FusedScratch};
 use crate::groups::Groups;
 use crate::halo::{Halo, PeriodicHalo};
 use crate::neighbors::{CellGrid, NeighborList};
@@ -157,6 +158,9 @@ pub struct Simulation {
     pub neighbor: NeighborSettings,
     /// Steps between snapshots of the last good state (0 = never).
     pub snapshot_every: u64,
+    /// Use the fused multiphase passes when the force field allows (default: true; the
+    /// general passes give the same results to round-off).
+    pub fused_enabled: bool,
     /// Time spent per phase since creation.
     pub timings: Timings,
     /// Neighbour-list rebuilds since creation.
@@ -164,6 +168,8 @@ pub struct Simulation {
     halo: PeriodicHalo,
     nlist: NeighborList,
     scratch: Scratch,
+    fused: Option<Vec<FusedPair>>,
+    fscratch: FusedScratch,
     buf: Vec<f64>,
     last_good: Option<Snapshot>,
     next_id: u64,
@@ -186,7 +192,7 @@ impl Simulation {
             ));
         }
         for a in 0..domain.dim {
-            if !(domain.hi[a] > domain.lo[a]) {
+            if domain.hi[a].partial_cmp(&domain.lo[a]) != Some(std::cmp::Ordering::Greater) {
                 return Err(SphError::Setup(format!(
                     "box axis {a} has lo {} ≥ hi {}",
                     domain.lo[a], domain.hi[a]
@@ -207,11 +213,14 @@ impl Simulation {
             time: 0.0,
             neighbor: NeighborSettings::default(),
             snapshot_every: 100,
+            fused_enabled: true,
             timings: Timings::default(),
             rebuilds: 0,
             halo: PeriodicHalo::new(),
             nlist: NeighborList::default(),
             scratch: Scratch::default(),
+            fused: None,
+            fscratch: FusedScratch::default(),
             buf: Vec::new(),
             last_good: None,
             next_id: 1,
@@ -369,8 +378,10 @@ impl Simulation {
                 ),
             });
         }
-        let sort =
-            self.neighbor.sort_every > 0 && self.rebuilds % self.neighbor.sort_every as u64 == 0;
+        let sort = self.neighbor.sort_every > 0
+            && self
+                .rebuilds
+                .is_multiple_of(self.neighbor.sort_every as u64);
         if sort && rc > 0.0 {
             let grid = CellGrid::build(&self.domain, &self.particles, range);
             let n = self.particles.n_local();
@@ -420,6 +431,35 @@ impl Simulation {
             p.de[..n].iter_mut().for_each(|d| *d = 0.0);
             return;
         };
+        if let Some(table) = self.fused.as_deref() {
+            let nt1 = ff.ntypes() + 1;
+            let t0 = Instant::now();
+            fused::density_and_pairs(
+                table,
+                nt1,
+                ff.density_due(self.step),
+                &mut self.particles,
+                &self.nlist,
+                &mut self.fscratch,
+            );
+            self.halo.forward(&mut self.particles, Field::Density);
+            fused::prepare(ff.multiphase_types(), &self.particles, &mut self.fscratch);
+            let t1 = Instant::now();
+            if ff.colour_due(self.step) {
+                fused::colour(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
+                self.halo.forward(&mut self.particles, Field::Colour);
+            }
+            if ff.has_surface() {
+                fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
+            }
+            let t2 = Instant::now();
+            fused::forces(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
+            let t3 = Instant::now();
+            self.timings.density += (t1 - t0).as_secs_f64();
+            self.timings.colour += (t2 - t1).as_secs_f64();
+            self.timings.force += (t3 - t2).as_secs_f64();
+            return;
+        }
         let t0 = Instant::now();
         if ff.density_due(self.step) {
             ff.density_pass(&mut self.particles, &self.nlist);
@@ -567,30 +607,37 @@ impl Simulation {
         for nf in &self.fixes {
             let g = nf.group;
             let p = &mut self.particles;
-            match nf.fix {
-                Fix::Meso => {
-                    for i in 0..n {
-                        if p.mask[i] & g == 0 {
-                            continue;
-                        }
-                        let dtfm = dtf / p.mass[i];
-                        p.e[i] += dtf * p.de[i];
-                        p.rho[i] += dtf * p.drho[i];
-                        p.vest[i] = p.v[i] + 2.0 * dtfm * p.f[i];
-                        p.v[i] += dtfm * p.f[i];
-                        p.x[i] += dt * p.v[i];
+            let meso = match nf.fix {
+                Fix::Meso => true,
+                Fix::MesoStationary => false,
+                _ => continue,
+            };
+            (
+                p.x[..n].par_iter_mut(),
+                p.v[..n].par_iter_mut(),
+                p.vest[..n].par_iter_mut(),
+                p.e[..n].par_iter_mut(),
+                p.rho[..n].par_iter_mut(),
+                p.f[..n].par_iter(),
+                p.de[..n].par_iter(),
+                p.drho[..n].par_iter(),
+                p.mass[..n].par_iter(),
+                p.mask[..n].par_iter(),
+            )
+                .into_par_iter()
+                .for_each(|(x, v, vest, e, rho, f, de, drho, m, mask)| {
+                    if mask & g == 0 {
+                        return;
                     }
-                }
-                Fix::MesoStationary => {
-                    for i in 0..n {
-                        if p.mask[i] & g != 0 {
-                            p.e[i] += dtf * p.de[i];
-                            p.rho[i] += dtf * p.drho[i];
-                        }
+                    *e += dtf * de;
+                    *rho += dtf * drho;
+                    if meso {
+                        let dtfm = dtf / m;
+                        *vest = *v + 2.0 * dtfm * *f;
+                        *v += dtfm * *f;
+                        *x += dt * *v;
                     }
-                }
-                _ => {}
-            }
+                });
         }
     }
 
@@ -601,27 +648,32 @@ impl Simulation {
         for nf in &self.fixes {
             let g = nf.group;
             let p = &mut self.particles;
-            match nf.fix {
-                Fix::Meso => {
-                    for i in 0..n {
-                        if p.mask[i] & g != 0 {
-                            let dtfm = dtf / p.mass[i];
-                            p.v[i] += dtfm * p.f[i];
-                            p.e[i] += dtf * p.de[i];
-                            p.rho[i] += dtf * p.drho[i];
-                        }
+            let meso = match nf.fix {
+                Fix::Meso => true,
+                Fix::MesoStationary => false,
+                _ => continue,
+            };
+            (
+                p.v[..n].par_iter_mut(),
+                p.e[..n].par_iter_mut(),
+                p.rho[..n].par_iter_mut(),
+                p.f[..n].par_iter(),
+                p.de[..n].par_iter(),
+                p.drho[..n].par_iter(),
+                p.mass[..n].par_iter(),
+                p.mask[..n].par_iter(),
+            )
+                .into_par_iter()
+                .for_each(|(v, e, rho, f, de, drho, m, mask)| {
+                    if mask & g == 0 {
+                        return;
                     }
-                }
-                Fix::MesoStationary => {
-                    for i in 0..n {
-                        if p.mask[i] & g != 0 {
-                            p.e[i] += dtf * p.de[i];
-                            p.rho[i] += dtf * p.drho[i];
-                        }
+                    if meso {
+                        *v += (dtf / m) * *f;
                     }
-                }
-                _ => {}
-            }
+                    *e += dtf * de;
+                    *rho += dtf * drho;
+                });
         }
     }
 
@@ -639,7 +691,7 @@ impl Simulation {
                 last_change,
             } = &mut nf.fix
             {
-                if *every == 0 || step % *every != 0 {
+                if *every == 0 || !step.is_multiple_of(*every) {
                     continue;
                 }
                 let p = &self.particles;
@@ -732,6 +784,11 @@ impl Simulation {
     /// evaluates forces once and applies the post-force fixes (LAMMPS `setup`).
     pub fn setup(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
         self.validate()?;
+        self.fused = if self.fused_enabled {
+            self.forcefield.as_ref().and_then(|f| f.fused_table())
+        } else {
+            None
+        };
         let n = self.particles.n_local();
         self.particles.clear_ghosts();
         for nf in &self.fixes {
@@ -770,7 +827,7 @@ impl Simulation {
         self.time += self.dt;
         self.check_blow_up()?;
         self.end_of_step_fixes();
-        if self.snapshot_every > 0 && self.step % self.snapshot_every == 0 {
+        if self.snapshot_every > 0 && self.step.is_multiple_of(self.snapshot_every) {
             self.snapshot();
         }
         self.timings.integrate += t1.elapsed().as_secs_f64();

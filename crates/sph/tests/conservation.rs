@@ -115,3 +115,31 @@ fn results_do_not_depend_on_thread_count() {
     let c = run(3);
     assert!(a == b && b == c, "results differ between thread counts");
 }
+
+/// The fused multiphase passes and the general passes implement the same equations: after
+/// 40 steps of the two-phase box the states agree to round-off amplification (1e−9 of the
+/// box; the sums are reassociated differently, and 40 steps of a chaotic particle system
+/// amplify ε ≈ 1e−16 by a few orders of magnitude).
+#[test]
+fn fused_passes_match_general_passes() {
+    let run = |fused: bool| {
+        let mut sim = two_phase_box(2, 40);
+        sim.fused_enabled = fused;
+        sim.run(40, &mut NoHooks).unwrap();
+        let p = &sim.particles;
+        let mut v: Vec<(u64, DVec3, f64)> = (0..p.n_local())
+            .map(|i| (p.id[i], p.x[i], p.rho[i]))
+            .collect();
+        v.sort_by_key(|t| t.0);
+        v
+    };
+    let a = run(true);
+    let b = run(false);
+    let mut worst: f64 = 0.0;
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.0, y.0);
+        worst = worst.max((x.1 - y.1).length()).max((x.2 - y.2).abs());
+    }
+    println!("fused vs general: largest difference {worst:.2e}");
+    assert!(worst < 1e-9);
+}

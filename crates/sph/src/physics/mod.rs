@@ -1,5 +1,8 @@
-//! The SPH models, one file each: what a pair of particles contributes, as plain functions.
+//! The SPH models, one file each: what a pair of particles contributes, as plain functions
+//! (they take the per-pair scalars one by one, hence many arguments).
 //! The passes that loop over neighbours live in [`crate::forcefield`].
+
+#![allow(clippy::too_many_arguments)]
 
 pub mod colour;
 pub mod density;

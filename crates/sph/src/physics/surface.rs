@@ -25,11 +25,7 @@ impl Sym3 {
     /// `a T + b U`.
     #[inline(always)]
     pub fn combine(a: f64, t: &Sym3, b: f64, u: &Sym3) -> Sym3 {
-        let mut o = [0.0; 6];
-        for k in 0..6 {
-            o[k] = a * t.0[k] + b * u.0[k];
-        }
-        Sym3(o)
+        Sym3(std::array::from_fn(|k| a * t.0[k] + b * u.0[k]))
     }
 }
 

@@ -1,0 +1,217 @@
+//! Ready-made cases built through the public API, shared by tests, benchmarks and the
+//! `meniscus bench` command: the same set-ups the reference examples build with scripts.
+
+use crate::fixes::{Fix, NamedFix, Value};
+use crate::forcefield::{Coeff, ForceField, StyleEntry};
+use crate::lattice::{Lattice, LatticeStyle};
+use crate::physics::StyleKind;
+use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
+
+/// Per-type parameters of the multiphase stack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Phase {
+    /// Reference density ρ₀ (also the initial density).
+    pub rho0: f64,
+    /// Sound speed.
+    pub c0: f64,
+    /// Dynamic viscosity (unlike pairs take the harmonic mean).
+    pub eta: f64,
+    /// Tait exponent.
+    pub gamma: f64,
+    /// Background pressure (dimensionless).
+    pub pb: f64,
+}
+
+/// Installs the reference's multiphase stack (rhosum/multiphase 1, colorgradient 1,
+/// taitwater/multiphase, surfacetension) with cutoff `h` on all type pairs; `alpha[i][j]` is
+/// the tension of the i–j interface (1-based; like pairs usually 0).
+pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &[Vec<f64>]) {
+    let nt = sim.ntypes;
+    let styles = [
+        StyleEntry {
+            kind: StyleKind::RhoSumMultiphase,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::ColorGradient,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::TaitWaterMultiphase,
+            every: 0,
+        },
+        StyleEntry {
+            kind: StyleKind::SurfaceTension,
+            every: 0,
+        },
+    ];
+    let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).expect("valid styles");
+    for i in 1..=nt {
+        for j in i..=nt {
+            let (a, b) = (phases[i as usize - 1], phases[j as usize - 1]);
+            let eta = if a.eta + b.eta > 0.0 {
+                2.0 * a.eta * b.eta / (a.eta + b.eta)
+            } else {
+                0.0
+            };
+            let set =
+                |ff: &mut ForceField, k, c| ff.set_coeff(k, i, j, c).expect("valid coefficients");
+            set(
+                &mut ff,
+                StyleKind::RhoSumMultiphase,
+                Coeff::RhoSumMultiphase { h },
+            );
+            set(
+                &mut ff,
+                StyleKind::ColorGradient,
+                Coeff::ColorGradient {
+                    h,
+                    alpha: alpha[i as usize][j as usize],
+                },
+            );
+            set(
+                &mut ff,
+                StyleKind::TaitWaterMultiphase,
+                Coeff::TaitWaterMultiphase {
+                    rho0: a.rho0,
+                    c0: a.c0,
+                    eta,
+                    gamma: a.gamma,
+                    h,
+                    pb: a.pb,
+                },
+            );
+            set(
+                &mut ff,
+                StyleKind::SurfaceTension,
+                Coeff::SurfaceTension { h },
+            );
+        }
+    }
+    sim.forcefield = Some(ff);
+}
+
+/// The lecture's contact-angle case (reference example contact_angle): box (1 + 6dx)² with
+/// `lattice sq dx origin 0.5 0.5`, three wall rows (type 3) at the bottom and top, gas
+/// (type 1), a half-disc droplet R = 0.1875 (type 2) on the bottom wall; ρ = 1, c = 10,
+/// η = 0.05 for all types, α_gd = α_gw = 1 and the given α_dw; walls held by setforce 0 0 0
+/// (group bit 1); dt from the viscous, capillary (largest α) and acoustic limits.
+/// Returns the simulation and the height of the wall surface.
+pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let side = 1.0 + 6.0 * dx;
+    let domain = Domain::new(
+        2,
+        DVec3::new(0.0, 0.0, -1e-3),
+        DVec3::new(side, side, 1e-3),
+        [Boundary::Periodic; 3],
+    );
+    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
+    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
+    lat.origin = [0.5, 0.5, 0.0];
+    let (ylo, yhi) = (3.0 * dx, 1.0 + 3.0 * dx);
+    let xc = 0.5 * side;
+    let wall_bit = sim.groups.find_or_create("wall").expect("group");
+    for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
+        let kind = if x.y < ylo || x.y > yhi {
+            3
+        } else if (x.x - xc).powi(2) + (x.y - ylo).powi(2) <= 0.1875f64.powi(2) {
+            2
+        } else {
+            1
+        };
+        let mut p = ParticleInit::new(x, kind, 0);
+        p.rho = 1.0;
+        p.mass = dx * dx;
+        sim.add_particle(p).expect("valid particle");
+    }
+    for i in 0..sim.particles.n_local() {
+        if sim.particles.kind[i] == 3 {
+            sim.particles.mask[i] |= wall_bit;
+        }
+    }
+    let ph = Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta: 0.05,
+        gamma: 1.0,
+        pb: 0.0,
+    };
+    let a = vec![
+        vec![0.0; 4],
+        vec![0.0, 0.0, 1.0, 1.0],
+        vec![0.0, 1.0, 0.0, alpha_dw],
+        vec![0.0, 1.0, alpha_dw, 0.0],
+    ];
+    multiphase_stack(&mut sim, h, &[ph, ph, ph], &a);
+    sim.add_fix(NamedFix {
+        id: "wall".into(),
+        group: wall_bit,
+        fix: Fix::SetForce {
+            f: [Some(Value::Const(0.0)); 3],
+            region: None,
+        },
+    });
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, 0.05),
+        timestep::capillary(dx, 1.0, 1f64.max(alpha_dw)),
+        timestep::acoustic(dx, 10.0),
+    ]);
+    (sim, ylo)
+}
+
+/// The reference's square_to_sphere case: a square (2-D) or cube (3-D) of side 0.4 (type 2)
+/// in a periodic unit box of type 1, ρ = 1, c = 10, η = 0.05, γ = 7, α = 0.2, h = 3dx,
+/// `nx` particles per unit length (lattice without origin shift, as the reference).
+pub fn square_to_sphere(nx: usize, dim: usize) -> Simulation {
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let hi = DVec3::new(1.0, 1.0, if dim == 3 { 1.0 } else { 1e-3 });
+    let lo = if dim == 3 {
+        DVec3::ZERO
+    } else {
+        DVec3::new(0.0, 0.0, -1e-3)
+    };
+    let domain = Domain::new(dim, lo, hi, [Boundary::Periodic; 3]);
+    let mut sim = Simulation::new(domain.clone(), 2, false).expect("valid box");
+    let style = if dim == 2 {
+        LatticeStyle::Sq
+    } else {
+        LatticeStyle::Sc
+    };
+    let lat = Lattice::new(style, dx, false, dim);
+    for x in lat.points(lo, hi, dim, [false; 3]) {
+        let d = x - DVec3::new(0.5, 0.5, 0.5);
+        let inside = d.x.abs() <= 0.2 && d.y.abs() <= 0.2 && (dim == 2 || d.z.abs() <= 0.2);
+        let mut p = ParticleInit::new(x, if inside { 2 } else { 1 }, 0);
+        p.rho = 1.0;
+        p.mass = dx.powi(dim as i32);
+        sim.add_particle(p).expect("valid particle");
+    }
+    let ph = Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta: 0.05,
+        gamma: 7.0,
+        pb: 0.0,
+    };
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, 0.2], vec![0.0, 0.2, 0.0]];
+    multiphase_stack(&mut sim, h, &[ph, ph], &a);
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, 0.05),
+        timestep::capillary(dx, 1.0, 0.2),
+        timestep::acoustic(dx, 10.0),
+    ]);
+    sim
+}
