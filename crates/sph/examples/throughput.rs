@@ -4,12 +4,15 @@ fn main() {
     let nx: usize = a.get(1).and_then(|s| s.parse().ok()).unwrap_or(121);
     let steps: u64 = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
     let threads: usize = a.get(3).and_then(|s| s.parse().ok()).unwrap_or(2);
+    let skin: f64 = a.get(4).and_then(|s| s.parse().ok()).unwrap_or(0.1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap();
     pool.install(|| {
         let (mut sim, _) = sph::cases::contact_angle(nx, 0.5);
+        sim.neighbor.skin = Some(skin * 3.0 / nx as f64);
+        let r0 = sim.rebuilds;
         sim.run(10, &mut sph::NoHooks).unwrap();
         let t0 = sim.timings;
         let t = std::time::Instant::now();
@@ -18,9 +21,10 @@ fn main() {
         let n = sim.particles.n_local();
         let tm = sim.timings;
         println!(
-            "nx {nx} N {n} threads {threads}: {:.3e} particle-steps/s, {:.1} list neighbours | nb {:.2} halo {:.2} rho {:.2} col {:.2} prep {:.2} force {:.2} int {:.2} s",
+            "nx {nx} N {n} threads {threads} skin {skin}h: {:.3e} particle-steps/s, {:.1} list neighbours, {} rebuilds | nb {:.2} halo {:.2} rho {:.2} col {:.2} prep {:.2} force {:.2} int {:.2} s",
             n as f64 * steps as f64 / wall,
             sim.neighbor_list().mean_neighbors(),
+            sim.rebuilds - r0,
             tm.neighbor - t0.neighbor, tm.halo - t0.halo, tm.density - t0.density, tm.colour - t0.colour,
             tm.prepare - t0.prepare, tm.force - t0.force, tm.integrate - t0.integrate
         );
