@@ -64,7 +64,7 @@ pub fn format_data(p: &Particles, d: &Domain, ntypes: u32, style: AtomStyle, typ
     let _ = writeln!(s, "meniscus data file (atom_style {}), step {step}\n", style.name());
     let _ = writeln!(s, "{n} atoms\n{ntypes} atom types\n");
     for (a, name) in ["x", "y", "z"].iter().enumerate() {
-        let _ = writeln!(s, "{:.17e} {:.17e} {name}lo {name}hi", d.lo[a], d.hi[a]);
+        let _ = writeln!(s, "{:e} {:e} {name}lo {name}hi", d.lo[a], d.hi[a]);
     }
     if style == AtomStyle::Meso && type_mass.iter().any(|m| m.is_some()) {
         s.push_str("\nMasses\n\n");
@@ -83,12 +83,12 @@ pub fn format_data(p: &Particles, d: &Domain, ntypes: u32, style: AtomStyle, typ
         let _ = match style {
             AtomStyle::Meso => writeln!(
                 s,
-                "{} {} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {} {} {}",
+                "{} {} {:e} {:e} {:e} {:e} {:e} {:e} {} {} {}",
                 p.id[i], p.kind[i], p.rho[i], p.e[i], p.cv[i], x.x, x.y, x.z, im[0], im[1], im[2]
             ),
             AtomStyle::Multiphase => writeln!(
                 s,
-                "{} {} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {:.17e} {} {} {}",
+                "{} {} {:e} {:e} {:e} {:e} {:e} {:e} {:e} {} {} {}",
                 p.id[i], p.kind[i], p.rho[i], p.mass[i], p.e[i], p.cv[i], x.x, x.y, x.z, im[0], im[1], im[2]
             ),
         };
@@ -96,7 +96,7 @@ pub fn format_data(p: &Particles, d: &Domain, ntypes: u32, style: AtomStyle, typ
     s.push_str("\nVelocities\n\n");
     for &i in &order {
         let v = p.v[i];
-        let _ = writeln!(s, "{} {:.17e} {:.17e} {:.17e}", p.id[i], v.x, v.y, v.z);
+        let _ = writeln!(s, "{} {:e} {:e} {:e}", p.id[i], v.x, v.y, v.z);
     }
     s
 }

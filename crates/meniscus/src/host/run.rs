@@ -338,12 +338,12 @@ fn chunk_loop(
             sim.rebuilds - rebuilds0
         ));
         out.message("");
-        out.message("Section |  time (s)  | %total");
-        out.message("--------+------------+-------");
+        out.message("Section  |  time (s)  | %total");
+        out.message("---------+------------+-------");
         let other = loop_time - rows.iter().map(|r| r.1).sum::<f64>();
         for (name, s) in rows.iter().copied().chain([("Other", other.max(0.0))]) {
             let pct = if loop_time > 0.0 { 100.0 * s / loop_time } else { 0.0 };
-            out.message(&format!("{name:<8}| {s:>10.4} | {pct:5.1}"));
+            out.message(&format!("{name:<9}| {s:>10.4} | {pct:5.1}"));
         }
         out.message("");
     }
