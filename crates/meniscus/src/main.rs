@@ -48,7 +48,10 @@ fn real_main() -> i32 {
             eprintln!("error: --threads must be at least 1");
             return 1;
         }
-        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n).build_global() {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+        {
             eprintln!("error: cannot start {n} threads: {e}");
             return 1;
         }
@@ -82,9 +85,9 @@ fn real_main() -> i32 {
         env!("CARGO_PKG_VERSION")
     ));
     if let Some(s) = cli.suffix.as_deref() {
-        interp
-            .output()
-            .message(&format!("note: -sf {s} ignored (meniscus has no accelerator styles)"));
+        interp.output().message(&format!(
+            "note: -sf {s} ignored (meniscus has no accelerator styles)"
+        ));
     }
     if cli.package.is_some() {
         interp

@@ -92,8 +92,8 @@ impl State {
 }
 
 const PERATOM_FIELDS: &[&str] = &[
-    "x", "y", "z", "xu", "yu", "zu", "vx", "vy", "vz", "fx", "fy", "fz", "mass", "rho", "e",
-    "de", "drho", "cv", "id", "type",
+    "x", "y", "z", "xu", "yu", "zu", "vx", "vy", "vz", "fx", "fy", "fz", "mass", "rho", "e", "de",
+    "drho", "cv", "id", "type",
 ];
 
 /// `compute ID group style args` and `uncompute ID`.
@@ -148,13 +148,15 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             for (k, w) in cmd.words.iter().enumerate().skip(5) {
                 let t = &w.text;
                 if matches!(t.as_str(), "replace" | "inputs") {
-                    return Err(cmd.error_at(k - 1, format!("compute reduce: keyword '{t}' is not supported")));
+                    return Err(cmd.error_at(
+                        k - 1,
+                        format!("compute reduce: keyword '{t}' is not supported"),
+                    ));
                 }
                 let ok = t.starts_with("v_")
                     || PERATOM_FIELDS.contains(&t.as_str())
-                    || t.strip_prefix("c_").is_some_and(|c| {
-                        m.st.compute(c).is_some_and(|c| c.is_peratom())
-                    });
+                    || t.strip_prefix("c_")
+                        .is_some_and(|c| m.st.compute(c).is_some_and(|c| c.is_peratom()));
                 if !ok {
                     return Err(cmd.error_at(
                         k - 1,
@@ -170,10 +172,28 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         }
         other => {
             let known_lammps = [
-                "pe", "pressure", "msd", "rdf", "stress/atom", "pe/atom", "property/atom",
-                "chunk/atom", "centro/atom", "cluster/atom", "coord/atom", "erotate/sphere",
-                "group/group", "heat/flux", "vacf", "displace/atom", "temp/com", "temp/partial",
-                "meso/t/atom", "sph/rho/atom", "sph/e/atom", "sph/t/atom",
+                "pe",
+                "pressure",
+                "msd",
+                "rdf",
+                "stress/atom",
+                "pe/atom",
+                "property/atom",
+                "chunk/atom",
+                "centro/atom",
+                "cluster/atom",
+                "coord/atom",
+                "erotate/sphere",
+                "group/group",
+                "heat/flux",
+                "vacf",
+                "displace/atom",
+                "temp/com",
+                "temp/partial",
+                "meso/t/atom",
+                "sph/rho/atom",
+                "sph/e/atom",
+                "sph/t/atom",
             ];
             return Err(if known_lammps.contains(&other) {
                 cmd.error_at(2, format!("compute style '{other}' is a valid LAMMPS style that meniscus does not support"))
@@ -184,9 +204,7 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     };
     let c = Compute { id, group, kind };
     match m.st.computes.iter_mut().find(|o| o.id == c.id) {
-        Some(_) => {
-            return Err(cmd.error_at(0, format!("compute: ID '{}' is already in use", c.id)))
-        }
+        Some(_) => return Err(cmd.error_at(0, format!("compute: ID '{}' is already in use", c.id))),
         None => m.st.computes.push(c),
     }
     Ok(())

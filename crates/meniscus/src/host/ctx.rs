@@ -139,7 +139,9 @@ impl<'a> Data<'a> {
 
     /// Number of particles in a group.
     pub fn count(&self, mask: u32) -> usize {
-        (0..self.n()).filter(|&i| self.p.mask[i] & mask != 0).count()
+        (0..self.n())
+            .filter(|&i| self.p.mask[i] & mask != 0)
+            .count()
     }
 }
 
@@ -188,11 +190,19 @@ impl<'a> Ctx<'a> {
         let p = d.p;
         let sel = |i: usize| p.mask[i] & c.group != 0;
         let v: Vec<f64> = match &c.kind {
-            CKind::Rho => (0..n).map(|i| if sel(i) { p.rho[i] } else { 0.0 }).collect(),
+            CKind::Rho => (0..n)
+                .map(|i| if sel(i) { p.rho[i] } else { 0.0 })
+                .collect(),
             CKind::E => (0..n).map(|i| if sel(i) { p.e[i] } else { 0.0 }).collect(),
             CKind::De => (0..n).map(|i| if sel(i) { p.de[i] } else { 0.0 }).collect(),
             CKind::T => (0..n)
-                .map(|i| if sel(i) && p.cv[i] > 0.0 { p.e[i] / p.cv[i] } else { 0.0 })
+                .map(|i| {
+                    if sel(i) && p.cv[i] > 0.0 {
+                        p.e[i] / p.cv[i]
+                    } else {
+                        0.0
+                    }
+                })
                 .collect(),
             CKind::ColourGradient => (0..n)
                 .map(|i| {
@@ -208,7 +218,13 @@ impl<'a> Ctx<'a> {
                 })
                 .collect(),
             CKind::KeAtom => (0..n)
-                .map(|i| if sel(i) { 0.5 * d.mass(i) * p.v[i].length_squared() } else { 0.0 })
+                .map(|i| {
+                    if sel(i) {
+                        0.5 * d.mass(i) * p.v[i].length_squared()
+                    } else {
+                        0.0
+                    }
+                })
                 .collect(),
             _ => {
                 return Err(ScriptError::new(format!(
@@ -238,7 +254,9 @@ impl<'a> Ctx<'a> {
                         s[a] += mi * u[a];
                     }
                 }
-                Ok(s.iter().map(|x| if m > 0.0 { x / m } else { 0.0 }).collect())
+                Ok(s.iter()
+                    .map(|x| if m > 0.0 { x / m } else { 0.0 })
+                    .collect())
             }
             CKind::Gyration => {
                 let (mut m, mut s) = (0.0, [0.0; 3]);
@@ -332,9 +350,9 @@ impl<'a> Ctx<'a> {
                 };
                 return match v {
                     Value::Scalar(x) => Ok(x),
-                    Value::PerAtom(_) => Err(ScriptError::new(format!(
-                        "thermo keyword {kw} is per-atom"
-                    ))),
+                    Value::PerAtom(_) => {
+                        Err(ScriptError::new(format!("thermo keyword {kw} is per-atom")))
+                    }
                 };
             }
         }
@@ -377,11 +395,7 @@ impl<'a> Ctx<'a> {
             "xlat" => self.st.lattice_spacing()[0],
             "ylat" => self.st.lattice_spacing()[1],
             "zlat" => self.st.lattice_spacing()[2],
-            _ => {
-                return Err(ScriptError::new(format!(
-                    "unknown thermo keyword '{kw}'"
-                )))
-            }
+            _ => return Err(ScriptError::new(format!("unknown thermo keyword '{kw}'"))),
         })
     }
 
@@ -437,7 +451,11 @@ impl<'a> Ctx<'a> {
                 }
             }
             [k] => {
-                let off = if c.has_scalar() && c.vector_len() > 0 { 1 } else { 0 };
+                let off = if c.has_scalar() && c.vector_len() > 0 {
+                    1
+                } else {
+                    0
+                };
                 let len = c.vector_len();
                 if *k == 0 || *k > len {
                     return Err(ScriptError::new(format!(
@@ -454,13 +472,17 @@ impl<'a> Ctx<'a> {
         if let Some(v) = self.st.fix_values.borrow().get(id) {
             return match index {
                 [] if v.len() == 1 => Ok(Value::Scalar(v[0])),
-                [] => Err(ScriptError::new(format!("fix '{id}' gives a vector: use f_{id}[I]"))),
+                [] => Err(ScriptError::new(format!(
+                    "fix '{id}' gives a vector: use f_{id}[I]"
+                ))),
                 [k] if *k >= 1 && *k <= v.len() => Ok(Value::Scalar(v[k - 1])),
                 _ => Err(ScriptError::new(format!("f_{id}: index out of range"))),
             };
         }
         if self.st.hfixes.iter().any(|f| f.id == id) {
-            return Err(ScriptError::new(format!("fix '{id}' has not produced a value yet")));
+            return Err(ScriptError::new(format!(
+                "fix '{id}' has not produced a value yet"
+            )));
         }
         let d = self.d()?;
         match d.fixes.iter().find(|f| f.id == id) {
@@ -468,7 +490,9 @@ impl<'a> Ctx<'a> {
                 fix: Fix::DtReset { last_change, .. },
                 ..
             }) if index.is_empty() => Ok(Value::Scalar(*last_change as f64)),
-            Some(_) => Err(ScriptError::new(format!("fix '{id}' has no value to use in a formula"))),
+            Some(_) => Err(ScriptError::new(format!(
+                "fix '{id}' has no value to use in a formula"
+            ))),
             None => Err(ScriptError::new(format!("fix '{id}' does not exist"))),
         }
     }
@@ -492,7 +516,10 @@ impl lmp_script::Host for Ctx<'_> {
     fn execute(&mut self, _interp: &mut Interpreter, cmd: &Command) -> Result<()> {
         Err(ScriptError::at(
             cmd.loc(),
-            format!("{}: commands cannot run inside a formula or an output string", cmd.name()),
+            format!(
+                "{}: commands cannot run inside a formula or an output string",
+                cmd.name()
+            ),
         ))
     }
 
@@ -500,15 +527,32 @@ impl lmp_script::Host for Ctx<'_> {
         self.keyword(keyword)
     }
 
-    fn compute(&mut self, interp: &mut Interpreter, id: &str, index: &[usize], style: Style) -> Result<Value> {
+    fn compute(
+        &mut self,
+        interp: &mut Interpreter,
+        id: &str,
+        index: &[usize],
+        style: Style,
+    ) -> Result<Value> {
         self.compute_ref(interp, id, index, style)
     }
 
-    fn fix(&mut self, interp: &mut Interpreter, id: &str, index: &[usize], _style: Style) -> Result<Value> {
+    fn fix(
+        &mut self,
+        interp: &mut Interpreter,
+        id: &str,
+        index: &[usize],
+        _style: Style,
+    ) -> Result<Value> {
         self.fix_ref(interp, id, index)
     }
 
-    fn global_vector(&mut self, interp: &mut Interpreter, kind: RefKind, id: &str) -> Result<Vec<f64>> {
+    fn global_vector(
+        &mut self,
+        interp: &mut Interpreter,
+        kind: RefKind,
+        id: &str,
+    ) -> Result<Vec<f64>> {
         match kind {
             RefKind::Compute => {
                 let st = self.st;
@@ -519,7 +563,11 @@ impl lmp_script::Host for Ctx<'_> {
                     return self.peratom(interp, c);
                 }
                 let v = self.global(interp, c)?;
-                let off = if c.has_scalar() && c.vector_len() > 0 { 1 } else { 0 };
+                let off = if c.has_scalar() && c.vector_len() > 0 {
+                    1
+                } else {
+                    0
+                };
                 Ok(v[off..].to_vec())
             }
             RefKind::Fix => self
@@ -537,10 +585,11 @@ impl lmp_script::Host for Ctx<'_> {
         let v = d
             .field(field)
             .ok_or_else(|| ScriptError::new(format!("unknown atom value '{field}'")))?;
-        let i = d
-            .p
-            .index_of_id(atom_id as u64)
-            .ok_or_else(|| ScriptError::new(format!("{field}[{atom_id}]: there is no atom with ID {atom_id}")))?;
+        let i = d.p.index_of_id(atom_id as u64).ok_or_else(|| {
+            ScriptError::new(format!(
+                "{field}[{atom_id}]: there is no atom with ID {atom_id}"
+            ))
+        })?;
         Ok(v[i])
     }
 
@@ -550,7 +599,12 @@ impl lmp_script::Host for Ctx<'_> {
             .ok_or_else(|| ScriptError::new(format!("unknown per-atom value '{field}'")))
     }
 
-    fn group_function(&mut self, _interp: &mut Interpreter, name: &str, args: &[&str]) -> Result<f64> {
+    fn group_function(
+        &mut self,
+        _interp: &mut Interpreter,
+        name: &str,
+        args: &[&str],
+    ) -> Result<f64> {
         let d = self.d()?;
         let g = args
             .first()
@@ -572,7 +626,9 @@ impl lmp_script::Host for Ctx<'_> {
             None => None,
         };
         let sel: Vec<usize> = (0..d.n())
-            .filter(|&i| d.p.mask[i] & mask != 0 && region.as_ref().is_none_or(|r| r.contains(d.p.x[i])))
+            .filter(|&i| {
+                d.p.mask[i] & mask != 0 && region.as_ref().is_none_or(|r| r.contains(d.p.x[i]))
+            })
             .collect();
         let dim_arg = |k: usize| -> Result<usize> {
             match args.get(k).copied() {
@@ -589,7 +645,10 @@ impl lmp_script::Host for Ctx<'_> {
         Ok(match name {
             "count" => sel.len() as f64,
             "mass" => mtot,
-            "ke" => sel.iter().map(|&i| 0.5 * d.mass(i) * d.p.v[i].length_squared()).sum(),
+            "ke" => sel
+                .iter()
+                .map(|&i| 0.5 * d.mass(i) * d.p.v[i].length_squared())
+                .sum(),
             "xcm" | "vcm" | "fcm" => {
                 let a = dim_arg(1)?;
                 let s: f64 = sel

@@ -13,26 +13,52 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     if cmd.name() == "write_data" {
         for (k, w) in cmd.words.iter().enumerate().skip(2) {
             if !matches!(w.text.as_str(), "nocoeff" | "nofix" | "nolabelmap") {
-                return Err(cmd.error_at(k - 1, format!("write_data: keyword '{}' is not supported", w.text)));
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("write_data: keyword '{}' is not supported", w.text),
+                ));
             }
         }
         let sim = super::need_sim(&mut m.sim, cmd)?;
-        let style = if sim.per_type_mass { AtomStyle::Meso } else { AtomStyle::Multiphase };
-        let text = format_data(&sim.particles, &sim.domain, sim.ntypes, style, &sim.type_mass, sim.step);
+        let style = if sim.per_type_mass {
+            AtomStyle::Meso
+        } else {
+            AtomStyle::Multiphase
+        };
+        let text = format_data(
+            &sim.particles,
+            &sim.domain,
+            sim.ntypes,
+            style,
+            &sim.type_mass,
+            sim.step,
+        );
         std::fs::write(&path, text)
             .map_err(|e| cmd.error_at(0, format!("write_data: cannot write '{path}': {e}")))?;
         return Ok(());
     }
     if cmd.words.len() > 2 {
-        return Err(cmd.error_at(1, format!("read_data: keyword '{}' is not supported", cmd.words[2].text)));
+        return Err(cmd.error_at(
+            1,
+            format!(
+                "read_data: keyword '{}' is not supported",
+                cmd.words[2].text
+            ),
+        ));
     }
     if m.sim.is_some() {
-        return Err(ScriptError::at(cmd.loc(), "read_data command after the simulation box is defined"));
+        return Err(ScriptError::at(
+            cmd.loc(),
+            "read_data command after the simulation box is defined",
+        ));
     }
     let text = std::fs::read_to_string(&path)
         .map_err(|e| cmd.error_at(0, format!("read_data: cannot open '{path}': {e}")))?;
-    let style = m.st.atom_style.ok_or_else(|| cmd.error_at(0, "read_data: set atom_style meso or meso/multiphase first"))?;
-    let parsed = parse_data(&text, style).map_err(|e| cmd.error_at(0, format!("read_data '{path}': {e}")))?;
+    let style = m.st.atom_style.ok_or_else(|| {
+        cmd.error_at(0, "read_data: set atom_style meso or meso/multiphase first")
+    })?;
+    let parsed = parse_data(&text, style)
+        .map_err(|e| cmd.error_at(0, format!("read_data '{path}': {e}")))?;
     super::setup::make_sim(m, cmd, parsed.lo, parsed.hi, parsed.ntypes, style)?;
     let sim = m.sim.as_mut().expect("made");
     for (t, mass) in parsed.masses {
@@ -58,10 +84,21 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
 fn interp_note(_n: usize) {}
 
 /// The data-file text of a state.
-pub fn format_data(p: &Particles, d: &Domain, ntypes: u32, style: AtomStyle, type_mass: &[Option<f64>], step: u64) -> String {
+pub fn format_data(
+    p: &Particles,
+    d: &Domain,
+    ntypes: u32,
+    style: AtomStyle,
+    type_mass: &[Option<f64>],
+    step: u64,
+) -> String {
     let n = p.n_local();
     let mut s = String::new();
-    let _ = writeln!(s, "meniscus data file (atom_style {}), step {step}\n", style.name());
+    let _ = writeln!(
+        s,
+        "meniscus data file (atom_style {}), step {step}\n",
+        style.name()
+    );
     let _ = writeln!(s, "{n} atoms\n{ntypes} atom types\n");
     for (a, name) in ["x", "y", "z"].iter().enumerate() {
         let _ = writeln!(s, "{:e} {:e} {name}lo {name}hi", d.lo[a], d.hi[a]);
@@ -89,7 +126,18 @@ pub fn format_data(p: &Particles, d: &Domain, ntypes: u32, style: AtomStyle, typ
             AtomStyle::Multiphase => writeln!(
                 s,
                 "{} {} {:e} {:e} {:e} {:e} {:e} {:e} {:e} {} {} {}",
-                p.id[i], p.kind[i], p.rho[i], p.mass[i], p.e[i], p.cv[i], x.x, x.y, x.z, im[0], im[1], im[2]
+                p.id[i],
+                p.kind[i],
+                p.rho[i],
+                p.mass[i],
+                p.e[i],
+                p.cv[i],
+                x.x,
+                x.y,
+                x.z,
+                im[0],
+                im[1],
+                im[2]
             ),
         };
     }
@@ -124,9 +172,17 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
     let mut ntypes = None;
     let mut lo = DVec3::ZERO;
     let mut hi = DVec3::ONE;
-    let mut out = DataFile { lo, hi, ntypes: 0, masses: vec![], atoms: vec![], velocities: vec![] };
+    let mut out = DataFile {
+        lo,
+        hi,
+        ntypes: 0,
+        masses: vec![],
+        atoms: vec![],
+        velocities: vec![],
+    };
     let num = |s: &str, ln: usize| -> std::result::Result<f64, String> {
-        s.parse::<f64>().map_err(|_| format!("line {}: expected a number, found '{s}'", ln + 1))
+        s.parse::<f64>()
+            .map_err(|_| format!("line {}: expected a number, found '{s}'", ln + 1))
     };
     let mut section: Option<String> = None;
     while let Some((ln, raw)) = lines.next() {
@@ -149,9 +205,14 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
                     hi[k] = num(b, ln)?;
                 }
                 [_, "bonds" | "angles" | "dihedrals" | "impropers"] | [_, _, "types"] => {}
-                [name] if matches!(*name, "Masses" | "Atoms" | "Velocities") => section = Some(name.to_string()),
+                [name] if matches!(*name, "Masses" | "Atoms" | "Velocities") => {
+                    section = Some(name.to_string())
+                }
                 [name, ..] if name.chars().next().is_some_and(|c| c.is_ascii_uppercase()) => {
-                    return Err(format!("line {}: section '{name}' is not supported", ln + 1))
+                    return Err(format!(
+                        "line {}: section '{name}' is not supported",
+                        ln + 1
+                    ))
                 }
                 _ => return Err(format!("line {}: cannot read header line '{line}'", ln + 1)),
             }
@@ -177,17 +238,28 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
                         style.name(),
                         base,
                         base + 3,
-                        if style == AtomStyle::Meso { "id type rho e cv x y z [ix iy iz]" } else { "id type rho mass e cv x y z [ix iy iz]" },
+                        if style == AtomStyle::Meso {
+                            "id type rho e cv x y z [ix iy iz]"
+                        } else {
+                            "id type rho mass e cv x y z [ix iy iz]"
+                        },
                         w.len()
                     ));
                 }
-                let v: Vec<f64> = w.iter().map(|t| num(t, ln)).collect::<std::result::Result<_, _>>()?;
+                let v: Vec<f64> = w
+                    .iter()
+                    .map(|t| num(t, ln))
+                    .collect::<std::result::Result<_, _>>()?;
                 let (rho, mass, e, cv, x0) = if style == AtomStyle::Meso {
                     (v[2], 0.0, v[3], v[4], 5)
                 } else {
                     (v[2], v[3], v[4], v[5], 6)
                 };
-                let mut p = ParticleInit::new(DVec3::new(v[x0], v[x0 + 1], v[x0 + 2]), v[1] as u32, v[0] as u64);
+                let mut p = ParticleInit::new(
+                    DVec3::new(v[x0], v[x0 + 1], v[x0 + 2]),
+                    v[1] as u32,
+                    v[0] as u64,
+                );
                 p.rho = rho;
                 p.mass = mass;
                 p.e = e;
@@ -201,9 +273,15 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
             }
             Some("Velocities") => {
                 if w.len() != 4 {
-                    return Err(format!("line {}: Velocities lines are 'id vx vy vz'", ln + 1));
+                    return Err(format!(
+                        "line {}: Velocities lines are 'id vx vy vz'",
+                        ln + 1
+                    ));
                 }
-                out.velocities.push((num(w[0], ln)? as u64, DVec3::new(num(w[1], ln)?, num(w[2], ln)?, num(w[3], ln)?)));
+                out.velocities.push((
+                    num(w[0], ln)? as u64,
+                    DVec3::new(num(w[1], ln)?, num(w[2], ln)?, num(w[3], ln)?),
+                ));
             }
             _ => {}
         }
@@ -211,7 +289,10 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
     let n = natoms.ok_or("the header has no 'N atoms' line")?;
     out.ntypes = ntypes.ok_or("the header has no 'N atom types' line")?;
     if out.atoms.len() != n {
-        return Err(format!("the header says {n} atoms, the Atoms section has {}", out.atoms.len()));
+        return Err(format!(
+            "the header says {n} atoms, the Atoms section has {}",
+            out.atoms.len()
+        ));
     }
     out.lo = lo;
     out.hi = hi;

@@ -24,14 +24,29 @@ fn record(out: &mut Vec<u8>, body: &[u8]) {
 impl DcdWriter {
     /// Creates the file (the header is written with the first frame).
     pub fn create(path: &str, every: u64) -> std::io::Result<Self> {
-        Ok(DcdWriter { file: File::create(path)?, natoms: 0, frames: 0, first_step: 0, every })
+        Ok(DcdWriter {
+            file: File::create(path)?,
+            natoms: 0,
+            frames: 0,
+            first_step: 0,
+            every,
+        })
     }
 
     fn header(&self, dt: f64) -> Vec<u8> {
         let mut h = Vec::with_capacity(84);
         h.extend_from_slice(b"CORD");
-        let ints = [self.frames as i32, self.first_step as i32, self.every as i32,
-            (self.first_step + self.every * self.frames.saturating_sub(1) as u64) as i32, 0, 0, 0, 0, 0];
+        let ints = [
+            self.frames as i32,
+            self.first_step as i32,
+            self.every as i32,
+            (self.first_step + self.every * self.frames.saturating_sub(1) as u64) as i32,
+            0,
+            0,
+            0,
+            0,
+            0,
+        ];
         for i in ints {
             h.extend_from_slice(&i.to_le_bytes());
         }
@@ -57,14 +72,24 @@ impl DcdWriter {
     }
 
     /// Appends one frame (coordinates sorted by id by the caller) and updates the header.
-    pub fn write_frame(&mut self, step: u64, dt: f64, len: [f64; 3], x: &[f64], y: &[f64], z: &[f64]) -> std::io::Result<()> {
+    pub fn write_frame(
+        &mut self,
+        step: u64,
+        dt: f64,
+        len: [f64; 3],
+        x: &[f64],
+        y: &[f64],
+        z: &[f64],
+    ) -> std::io::Result<()> {
         if self.frames == 0 {
             self.natoms = x.len();
             self.first_step = step;
             let h = self.header(dt);
             self.file.write_all(&h)?;
         } else if x.len() != self.natoms {
-            return Err(std::io::Error::other("dump dcd: the number of atoms changed"));
+            return Err(std::io::Error::other(
+                "dump dcd: the number of atoms changed",
+            ));
         }
         let mut out = Vec::with_capacity(56 + 3 * (4 * x.len() + 8));
         let cell = [len[0], 0.0, len[1], 0.0, 0.0, len[2]];
@@ -99,8 +124,24 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("meniscus-dcd-{}", std::process::id()));
         let p = dir.to_string_lossy().to_string();
         let mut w = DcdWriter::create(&p, 10).unwrap();
-        w.write_frame(0, 0.1, [1.0, 2.0, 3.0], &[0.5, 1.0], &[0.0, 1.0], &[0.0, 0.0]).unwrap();
-        w.write_frame(10, 0.1, [1.0, 2.0, 3.0], &[0.5, 1.0], &[0.0, 1.0], &[0.0, 0.0]).unwrap();
+        w.write_frame(
+            0,
+            0.1,
+            [1.0, 2.0, 3.0],
+            &[0.5, 1.0],
+            &[0.0, 1.0],
+            &[0.0, 0.0],
+        )
+        .unwrap();
+        w.write_frame(
+            10,
+            0.1,
+            [1.0, 2.0, 3.0],
+            &[0.5, 1.0],
+            &[0.0, 1.0],
+            &[0.0, 0.0],
+        )
+        .unwrap();
         let b = std::fs::read(&p).unwrap();
         std::fs::remove_file(&p).ok();
         assert_eq!(i32::from_le_bytes(b[0..4].try_into().unwrap()), 84);

@@ -105,7 +105,10 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     let sim = super::need_sim(&mut m.sim, cmd)?;
     let id = cmd.words[1].text.clone();
     if m.st.dumps.iter().any(|d| d.id == id) {
-        return Err(cmd.error_at(0, format!("dump: ID '{id}' is already in use (undump it first)")));
+        return Err(cmd.error_at(
+            0,
+            format!("dump: ID '{id}' is already in use (undump it first)"),
+        ));
     }
     let gname = &cmd.words[2].text;
     let group = sim
@@ -132,15 +135,27 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                     let (cid, _) = split_index(c)?;
                     match m.st.compute(cid) {
                         Some(c) if c.is_peratom() => {}
-                        Some(_) => return Err(cmd.error_at(5 + k, format!("dump {style}: compute '{cid}' is not per-atom"))),
-                        None => return Err(cmd.error_at(5 + k, format!("dump {style}: compute '{cid}' does not exist"))),
+                        Some(_) => {
+                            return Err(cmd.error_at(
+                                5 + k,
+                                format!("dump {style}: compute '{cid}' is not per-atom"),
+                            ))
+                        }
+                        None => {
+                            return Err(cmd.error_at(
+                                5 + k,
+                                format!("dump {style}: compute '{cid}' does not exist"),
+                            ))
+                        }
                     }
                 }
                 cols.push(t.to_string());
             }
             if style == "vtu" {
                 if cols.is_empty() {
-                    cols = ["id", "type", "x", "y", "z", "vx", "vy", "vz"].map(String::from).to_vec();
+                    cols = ["id", "type", "x", "y", "z", "vx", "vy", "vz"]
+                        .map(String::from)
+                        .to_vec();
                 }
                 for need in ["x", "y"] {
                     if !cols.iter().any(|c| c == need) {
@@ -148,13 +163,21 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                     }
                 }
                 let pvd = file.replace('*', "").trim_end_matches(".vtu").to_string() + ".pvd";
-                Kind::Vtu { cols, pvd: PvdSeries::new(pvd), pad: 0 }
+                Kind::Vtu {
+                    cols,
+                    pvd: PvdSeries::new(pvd),
+                    pad: 0,
+                }
             } else {
                 if cols.is_empty() {
                     return Err(cmd.error_at(4, "dump custom: needs at least one column"));
                 }
                 let opts = DumpCustomOptions::default();
-                Kind::Custom { cols, writer: DumpCustomWriter::new(file.clone(), opts.clone()), opts }
+                Kind::Custom {
+                    cols,
+                    writer: DumpCustomWriter::new(file.clone(), opts.clone()),
+                    opts,
+                }
             }
         }
         "xyz" => {
@@ -162,7 +185,10 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 return Err(cmd.error_at(6, format!("dump xyz: unexpected argument '{}'", w.text)));
             }
             let opts = XyzOptions::default();
-            Kind::Xyz { writer: XyzWriter::new(file.clone(), opts.clone()), opts }
+            Kind::Xyz {
+                writer: XyzWriter::new(file.clone(), opts.clone()),
+                opts,
+            }
         }
         "dcd" => {
             if let Some(w) = rest.first() {
@@ -173,7 +199,12 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         "image" => image(m, cmd, rest)?,
         "atom" | "cfg" | "local" | "movie" | "xtc" | "h5md" | "netcdf" | "vtk" | "molfile"
         | "atom/gz" | "custom/gz" | "yaml" => {
-            return Err(cmd.error_at(2, format!("dump style '{style}' is a valid LAMMPS style that meniscus does not support")))
+            return Err(cmd.error_at(
+                2,
+                format!(
+                    "dump style '{style}' is a valid LAMMPS style that meniscus does not support"
+                ),
+            ))
         }
         o => return Err(cmd.error_at(2, format!("unknown dump style '{o}'"))),
     };
@@ -193,11 +224,25 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
 
 fn image(m: &Meniscus, cmd: &Command, rest: &[lmp_script::Word]) -> Result<Kind> {
     let dim = m.st.dim as u8;
-    let color = rest.first().map(|w| w.text.clone()).ok_or_else(|| cmd.error_at(5, "dump image: needs a color and a diameter"))?;
-    let diam = rest.get(1).map(|w| w.text.clone()).ok_or_else(|| cmd.error_at(6, "dump image: needs a diameter"))?;
-    let mut opts = ImageOptions { view: View::lammps_default(dim), ..Default::default() };
+    let color = rest
+        .first()
+        .map(|w| w.text.clone())
+        .ok_or_else(|| cmd.error_at(5, "dump image: needs a color and a diameter"))?;
+    let diam = rest
+        .get(1)
+        .map(|w| w.text.clone())
+        .ok_or_else(|| cmd.error_at(6, "dump image: needs a diameter"))?;
+    let mut opts = ImageOptions {
+        view: View::lammps_default(dim),
+        ..Default::default()
+    };
     if diam != "type" {
-        opts.diameter = parse_number(&diam).ok_or_else(|| cmd.error_at(7, format!("dump image: diameter must be 'type' or a number, found '{diam}'")))?;
+        opts.diameter = parse_number(&diam).ok_or_else(|| {
+            cmd.error_at(
+                7,
+                format!("dump image: diameter must be 'type' or a number, found '{diam}'"),
+            )
+        })?;
     }
     let (mut theta, mut phi, mut zoom) = (opts.view.theta, opts.view.phi, 1.0);
     let mut k = 8; // word index of the first keyword
@@ -232,7 +277,9 @@ fn image(m: &Meniscus, cmd: &Command, rest: &[lmp_script::Word]) -> Result<Kind>
             "up" | "axes" | "ssao" => 3,
             "center" => 4,
             "body" | "fix" | "line" | "tri" | "grid" | "region" => {
-                return Err(cmd.error_at(k - 1, format!("dump image keyword '{kw}' is not supported")))
+                return Err(
+                    cmd.error_at(k - 1, format!("dump image keyword '{kw}' is not supported"))
+                )
             }
             o => return Err(cmd.error_at(k - 1, format!("dump image: unknown keyword '{o}'"))),
         };
@@ -245,18 +292,22 @@ fn image(m: &Meniscus, cmd: &Command, rest: &[lmp_script::Word]) -> Result<Kind>
     if dim == 2 {
         opts.view.zoom = zoom;
     }
-    Ok(Kind::Image(Box::new(Image { color, opts, pad: 0, renderer: Renderer::new() })))
+    Ok(Kind::Image(Box::new(Image {
+        color,
+        opts,
+        pad: 0,
+        renderer: Renderer::new(),
+    })))
 }
 
 fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     cmd.expect_args(2, usize::MAX)?;
     let id = cmd.words[1].text.clone();
-    let d = m
-        .st
-        .dumps
-        .iter_mut()
-        .find(|d| d.id == id)
-        .ok_or_else(|| cmd.error_at(0, format!("dump_modify: dump '{id}' does not exist")))?;
+    let d =
+        m.st.dumps
+            .iter_mut()
+            .find(|d| d.id == id)
+            .ok_or_else(|| cmd.error_at(0, format!("dump_modify: dump '{id}' does not exist")))?;
     let mut k = 2;
     while k < cmd.words.len() {
         let kw = cmd.words[k].text.clone();
@@ -268,7 +319,11 @@ fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 d.sort = match v.as_str() {
                     "id" => true,
                     "off" => false,
-                    _ => return Err(cmd.error_at(k, "dump_modify sort: only 'id' and 'off' are supported")),
+                    _ => {
+                        return Err(
+                            cmd.error_at(k, "dump_modify sort: only 'id' and 'off' are supported")
+                        )
+                    }
                 }
             }
             "pad" => {
@@ -289,21 +344,26 @@ fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 d.every = n as u64;
             }
             "element" => {
-                let names: Vec<String> = cmd.words[k + 1..].iter().map(|w| w.text.clone()).collect();
+                let names: Vec<String> =
+                    cmd.words[k + 1..].iter().map(|w| w.text.clone()).collect();
                 used = names.len() + 1;
                 if let Kind::Xyz { opts, .. } = &mut d.kind {
                     opts.elements = names;
                 }
             }
             "backcolor" => {
-                let c = named_color(&v).ok_or_else(|| cmd.error_at(k, format!("dump_modify backcolor: unknown colour '{v}'")))?;
+                let c = named_color(&v).ok_or_else(|| {
+                    cmd.error_at(k, format!("dump_modify backcolor: unknown colour '{v}'"))
+                })?;
                 if let Kind::Image(i) = &mut d.kind {
                     i.opts.background = c;
                 }
             }
             "acolor" => {
                 let c = cmd.arg(k + 1, "colour")?.text.clone();
-                let col = named_color(&c).ok_or_else(|| cmd.error_at(k + 1, format!("dump_modify acolor: unknown colour '{c}'")))?;
+                let col = named_color(&c).ok_or_else(|| {
+                    cmd.error_at(k + 1, format!("dump_modify acolor: unknown colour '{c}'"))
+                })?;
                 if let Kind::Image(i) = &mut d.kind {
                     if let Ok(t) = v.parse::<usize>() {
                         while i.opts.type_colors.len() < t {
@@ -328,12 +388,18 @@ fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                     opts.write_time = y;
                 }
             }
-            "unwrap" | "flush" | "scale" | "image" | "boxcolor" | "boxdiam" | "amap" | "precision" => {
+            "unwrap" | "flush" | "scale" | "image" | "boxcolor" | "boxdiam" | "amap"
+            | "precision" => {
                 if kw == "amap" {
                     used = cmd.words.len() - k;
                 }
             }
-            o => return Err(cmd.error_at(k - 1, format!("dump_modify: keyword '{o}' is not supported"))),
+            o => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("dump_modify: keyword '{o}' is not supported"),
+                ))
+            }
         }
         k += used;
     }
@@ -372,7 +438,9 @@ fn column(ctx: &mut Ctx, interp: &mut Interpreter, name: &str) -> Result<Col> {
     if let Some(c) = name.strip_prefix("c_") {
         let (cid, _) = split_index(c)?;
         let st = ctx.st;
-        let c = st.compute(cid).ok_or_else(|| ScriptError::new(format!("compute '{cid}' does not exist")))?;
+        let c = st
+            .compute(cid)
+            .ok_or_else(|| ScriptError::new(format!("compute '{cid}' does not exist")))?;
         return ctx.peratom(interp, c).map(Col::F);
     }
     d.field(name)
@@ -409,7 +477,10 @@ pub fn write(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<()
     let loc = d.loc.clone();
     write_inner(d, ctx, interp).map_err(|e| {
         let msg = format!("dump {}: {}", d.id, e.message);
-        ScriptError { message: msg, loc: e.loc.or(Some(loc)) }
+        ScriptError {
+            message: msg,
+            loc: e.loc.or(Some(loc)),
+        }
     })?;
     d.last = Some(ctx.d()?.step);
     Ok(())
@@ -427,10 +498,13 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
             let vals = collect(cols, ctx, interp, &rows)?;
             let mut frame = Frame::new(fmeta);
             for (name, c) in cols.iter().zip(&vals) {
-                frame.push(name, match c {
-                    Col::I(v) => Column::Int(v),
-                    Col::F(v) => Column::Float(v),
-                });
+                frame.push(
+                    name,
+                    match c {
+                        Col::I(v) => Column::Int(v),
+                        Col::F(v) => Column::Float(v),
+                    },
+                );
             }
             writer.write_frame(&frame).map_err(io)?;
         }
@@ -447,7 +521,11 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
             for (name, c) in cols.iter().zip(&fl) {
                 frame.push(name, Column::Float(c));
             }
-            let pattern = if d.file.contains('*') { d.file.clone() } else { d.file.trim_end_matches(".vtu").to_string() + ".*.vtu" };
+            let pattern = if d.file.contains('*') {
+                d.file.clone()
+            } else {
+                d.file.trim_end_matches(".vtu").to_string() + ".*.vtu"
+            };
             let path = step_file_name(&pattern, fmeta.step, *pad);
             meniscus_io::write_vtu_frame(&path, &frame).map_err(io)?;
             pvd.add(fmeta.time, &path).map_err(io)?;
@@ -459,7 +537,14 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
             let y: Vec<f64> = rows.iter().map(|&i| data.p.x[i].y).collect();
             let z: Vec<f64> = rows.iter().map(|&i| data.p.x[i].z).collect();
             writer
-                .write_frame(&XyzFrame { step: fmeta.step, ids: Some(&ids), types: &types, x: &x, y: &y, z: &z })
+                .write_frame(&XyzFrame {
+                    step: fmeta.step,
+                    ids: Some(&ids),
+                    types: &types,
+                    x: &x,
+                    y: &y,
+                    z: &z,
+                })
                 .map_err(io)?;
         }
         Kind::Dcd(w) => {
@@ -469,7 +554,10 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
             let y: Vec<f64> = r.iter().map(|&i| data.p.x[i].y).collect();
             let z: Vec<f64> = r.iter().map(|&i| data.p.x[i].z).collect();
             if w.is_none() {
-                *w = Some(DcdWriter::create(&d.file, d.every).map_err(|e| ScriptError::new(format!("cannot create '{}': {e}", d.file)))?);
+                *w =
+                    Some(DcdWriter::create(&d.file, d.every).map_err(|e| {
+                        ScriptError::new(format!("cannot create '{}': {e}", d.file))
+                    })?);
             }
             let len = data.domain.length().to_array();
             w.as_mut()
@@ -490,9 +578,17 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
                     Col::F(v) => pick_f(&v),
                     Col::I(v) => rows.iter().map(|&i| v[i] as f64).collect(),
                 };
-                ColorBy::Field { values: &field, label: &img.color, range: None, map: ColorMap::BlueRed }
+                ColorBy::Field {
+                    values: &field,
+                    label: &img.color,
+                    range: None,
+                    map: ColorMap::BlueRed,
+                }
             };
-            let im = img.renderer.render(&fmeta, &x, &y, &z, &color, &img.opts).map_err(io)?;
+            let im = img
+                .renderer
+                .render(&fmeta, &x, &y, &z, &color, &img.opts)
+                .map_err(io)?;
             let path = step_file_name(&d.file, fmeta.step, img.pad);
             meniscus_io::write_image(&path, im).map_err(io)?;
         }
@@ -500,7 +596,12 @@ fn write_inner(d: &mut Dump, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<
     Ok(())
 }
 
-fn collect(cols: &[String], ctx: &mut Ctx, interp: &mut Interpreter, rows: &[usize]) -> Result<Vec<Col>> {
+fn collect(
+    cols: &[String],
+    ctx: &mut Ctx,
+    interp: &mut Interpreter,
+    rows: &[usize],
+) -> Result<Vec<Col>> {
     let mut out = Vec::with_capacity(cols.len());
     for c in cols {
         out.push(match column(ctx, interp, c)? {

@@ -150,7 +150,10 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             let magnitude = value(st, interp, cmd, 3, "magnitude")?;
             let kind = cmd.arg(4, "vector")?.text.clone();
             if kind != "vector" {
-                return Err(cmd.error_at(4, format!("fix gravity: only the 'vector' style is supported, found '{kind}'")));
+                return Err(cmd.error_at(
+                    4,
+                    format!("fix gravity: only the 'vector' style is supported, found '{kind}'"),
+                ));
             }
             cmd.expect_args(8, 8)?;
             let direction = DVec3::new(
@@ -161,22 +164,38 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             if direction.length() == 0.0 {
                 return Err(cmd.error_at(5, "fix gravity: the direction must not be zero"));
             }
-            Fix::Gravity { magnitude, direction }
+            Fix::Gravity {
+                magnitude,
+                direction,
+            }
         }
         "setmeso" => {
             let quantity = match cmd.arg(3, "meso_rho, meso_e or meso_t")?.text.as_str() {
                 "meso_rho" => MesoQuantity::Rho,
                 "meso_e" => MesoQuantity::E,
                 "meso_t" => MesoQuantity::T,
-                o => return Err(cmd.error_at(3, format!("fix setmeso: expected meso_rho, meso_e or meso_t, found '{o}'"))),
+                o => {
+                    return Err(cmd.error_at(
+                        3,
+                        format!("fix setmeso: expected meso_rho, meso_e or meso_t, found '{o}'"),
+                    ))
+                }
             };
             let value = value(st, interp, cmd, 4, "value")?;
             let region = keywords_region(st, cmd, 6, &["region", "noregion"])?;
-            Fix::SetMeso { quantity, value, region }
+            Fix::SetMeso {
+                quantity,
+                value,
+                region,
+            }
         }
         "setmesode" => {
             let w = &cmd.arg(3, "value")?.text;
-            let value = if w == "NULL" { None } else { Some(value(st, interp, cmd, 3, "value")?) };
+            let value = if w == "NULL" {
+                None
+            } else {
+                Some(value(st, interp, cmd, 3, "value")?)
+            };
             let region = keywords_region(st, cmd, 5, &["region"])?;
             Fix::SetMesoDe { value, region }
         }
@@ -198,11 +217,19 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             let mut k = 8;
             let mut lattice = true;
             while k < cmd.words.len() {
-                match (cmd.words[k].text.as_str(), cmd.words.get(k + 1).map(|w| w.text.as_str())) {
+                match (
+                    cmd.words[k].text.as_str(),
+                    cmd.words.get(k + 1).map(|w| w.text.as_str()),
+                ) {
                     ("units", Some("box")) => lattice = false,
                     ("units", Some("lattice")) => lattice = true,
                     ("emax", Some(_)) => {}
-                    _ => return Err(cmd.error_at(k - 1, format!("fix dt/reset: unknown keyword '{}'", cmd.words[k].text))),
+                    _ => {
+                        return Err(cmd.error_at(
+                            k - 1,
+                            format!("fix dt/reset: unknown keyword '{}'", cmd.words[k].text),
+                        ))
+                    }
                 }
                 k += 2;
             }
@@ -212,24 +239,37 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             if !(xmax > 0.0) {
                 return Err(cmd.error_at(6, "fix dt/reset: xmax must be positive"));
             }
-            Fix::DtReset { every: every as u64, dtmin, dtmax, xmax, last_change: 0 }
+            Fix::DtReset {
+                every: every as u64,
+                dtmin,
+                dtmax,
+                xmax,
+                last_change: 0,
+            }
         }
         "print" | "ave/time" | "ave/spatial" => {
             let kind = host_fix(st, cmd, &style)?;
             st.hfixes.retain(|f| f.id != id);
             sim.remove_fix(&id);
-            st.hfixes.push(HostFix { id, group, kind, loc: cmd.loc().clone() });
+            st.hfixes.push(HostFix {
+                id,
+                group,
+                kind,
+                loc: cmd.loc().clone(),
+            });
             return Ok(());
         }
         "phase_change" | "ave/chunk" | "nve" | "nvt" | "npt" | "langevin" | "wall/reflect"
-        | "momentum" | "viscous" | "spring" | "recenter" | "deform" | "move" | "rigid"
-        | "heat" | "temp/rescale" | "ave/atom" | "ave/correlate" | "ave/histo" | "store/state"
+        | "momentum" | "viscous" | "spring" | "recenter" | "deform" | "move" | "rigid" | "heat"
+        | "temp/rescale" | "ave/atom" | "ave/correlate" | "ave/histo" | "store/state"
         | "wall/region" | "efield" | "indent" | "deposit" | "evaporate" | "nve/limit"
         | "meso/move" | "sph" | "sph/stationary" | "balance" | "external" | "lineforce"
         | "planeforce" | "shake" | "press/berendsen" | "temp/berendsen" => {
             return Err(cmd.error_at(
                 2,
-                format!("fix style '{style}' is a valid LAMMPS style that meniscus does not support"),
+                format!(
+                    "fix style '{style}' is a valid LAMMPS style that meniscus does not support"
+                ),
             ))
         }
         o => return Err(cmd.error_at(2, format!("unknown fix style '{o}'"))),
@@ -240,12 +280,21 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
 }
 
 /// A number, or `v_name` (registered as an engine field, evaluated by the host each time).
-fn value(st: &mut State, interp: &Interpreter, cmd: &Command, i: usize, what: &str) -> Result<Value> {
+fn value(
+    st: &mut State,
+    interp: &Interpreter,
+    cmd: &Command,
+    i: usize,
+    what: &str,
+) -> Result<Value> {
     Ok(match num_or_var(cmd, i, what)? {
         NumOrVar::Num(x) => Value::Const(x),
         NumOrVar::Var(v) => {
             if interp.variable_style(&v).is_none() {
-                return Err(cmd.error_at(i, format!("fix {}: variable '{v}' does not exist", cmd.words[3].text)));
+                return Err(cmd.error_at(
+                    i,
+                    format!("fix {}: variable '{v}' does not exist", cmd.words[3].text),
+                ));
             }
             Value::Field(st.field(&v))
         }
@@ -253,17 +302,28 @@ fn value(st: &mut State, interp: &Interpreter, cmd: &Command, i: usize, what: &s
 }
 
 /// Optional `region R` / `noregion R` from word `k` on (1-based word index).
-fn keywords_region(st: &State, cmd: &Command, k: usize, allowed: &[&str]) -> Result<Option<RegionSel>> {
+fn keywords_region(
+    st: &State,
+    cmd: &Command,
+    k: usize,
+    allowed: &[&str],
+) -> Result<Option<RegionSel>> {
     let mut out = None;
     let mut k = k;
     while k < cmd.words.len() {
         let kw = cmd.words[k].text.as_str();
         if !allowed.contains(&kw) {
-            return Err(cmd.error_at(k - 1, format!("fix {}: unknown keyword '{kw}'", cmd.words[3].text)));
+            return Err(cmd.error_at(
+                k - 1,
+                format!("fix {}: unknown keyword '{kw}'", cmd.words[3].text),
+            ));
         }
         let rid = cmd.arg(k, "region")?.text.clone();
         let shape = st.region(cmd, k, &rid)?;
-        out = Some(RegionSel { shape, inside: kw == "region" });
+        out = Some(RegionSel {
+            shape,
+            inside: kw == "region",
+        });
         k += 2;
     }
     Ok(out)
@@ -276,7 +336,12 @@ fn open(cmd: &Command, i: usize, path: &str, append: bool) -> Result<BufWriter<F
         .append(append)
         .truncate(!append)
         .open(path)
-        .map_err(|e| cmd.error_at(i, format!("fix {}: cannot open '{path}': {e}", cmd.words[3].text)))?;
+        .map_err(|e| {
+            cmd.error_at(
+                i,
+                format!("fix {}: cannot open '{path}': {e}", cmd.words[3].text),
+            )
+        })?;
     Ok(BufWriter::new(f))
 }
 
@@ -307,12 +372,20 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
         if let Some(f) = file.as_mut() {
             let _ = writeln!(f, "{title}");
         }
-        return Ok(HostKind::Print { every, text, file, screen });
+        return Ok(HostKind::Print {
+            every,
+            text,
+            file,
+            screen,
+        });
     }
     let repeat = cmd.i64_arg(4, "Nrepeat")?;
     let freq = cmd.i64_arg(5, "Nfreq")?;
     if repeat < 1 || freq < 1 || freq % every as i64 != 0 || (repeat - 1) * every as i64 >= freq {
-        return Err(cmd.error_at(4, format!("fix {style}: needs Nfreq a multiple of Nevery and (Nrepeat-1)*Nevery < Nfreq")));
+        return Err(cmd.error_at(
+            4,
+            format!("fix {style}: needs Nfreq a multiple of Nevery and (Nrepeat-1)*Nevery < Nfreq"),
+        ));
     }
     let (repeat, freq) = (repeat as u64, freq as u64);
     let mut k = 7;
@@ -322,7 +395,12 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
             "x" => 0,
             "y" => 1,
             "z" => 2,
-            o => return Err(cmd.error_at(6, format!("fix ave/spatial: dim must be x, y or z, found '{o}'"))),
+            o => {
+                return Err(cmd.error_at(
+                    6,
+                    format!("fix ave/spatial: dim must be x, y or z, found '{o}'"),
+                ))
+            }
         };
         origin = match cmd.arg(7, "origin")?.text.as_str() {
             "lower" => Origin::Lower,
@@ -334,22 +412,46 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
         if !(delta > 0.0) {
             return Err(cmd.error_at(8, "fix ave/spatial: delta must be positive"));
         }
-        if matches!(cmd.words.get(10).map(|w| w.text.as_str()), Some("x" | "y" | "z")) {
-            return Err(cmd.error_at(9, "fix ave/spatial: only one dimension of bins is supported"));
+        if matches!(
+            cmd.words.get(10).map(|w| w.text.as_str()),
+            Some("x" | "y" | "z")
+        ) {
+            return Err(cmd.error_at(
+                9,
+                "fix ave/spatial: only one dimension of bins is supported",
+            ));
         }
         k = 10;
     }
     let mut values = Vec::new();
     while k < cmd.words.len() {
         let t = &cmd.words[k].text;
-        if matches!(t.as_str(), "file" | "ave" | "units" | "region" | "norm" | "start" | "off" | "title1" | "title2" | "title3" | "mode" | "overwrite" | "ave/time") {
+        if matches!(
+            t.as_str(),
+            "file"
+                | "ave"
+                | "units"
+                | "region"
+                | "norm"
+                | "start"
+                | "off"
+                | "title1"
+                | "title2"
+                | "title3"
+                | "mode"
+                | "overwrite"
+                | "ave/time"
+        ) {
             break;
         }
         values.push(t.clone());
         k += 1;
     }
     if values.is_empty() {
-        return Err(cmd.error_at(k.min(cmd.words.len()) - 1, format!("fix {style}: needs at least one value")));
+        return Err(cmd.error_at(
+            k.min(cmd.words.len()) - 1,
+            format!("fix {style}: needs at least one value"),
+        ));
     }
     let mut file = None;
     let mut running = false;
@@ -364,7 +466,12 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
                 running = match v.as_str() {
                     "one" => false,
                     "running" => true,
-                    o => return Err(cmd.error_at(k, format!("fix {style}: ave must be one or running, found '{o}'"))),
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("fix {style}: ave must be one or running, found '{o}'"),
+                        ))
+                    }
                 }
             }
             "units" if style == "ave/spatial" => {
@@ -378,12 +485,22 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
                         }
                         false
                     }
-                    o => return Err(cmd.error_at(k, format!("fix ave/spatial: units must be box, lattice or reduced, found '{o}'"))),
+                    o => return Err(cmd.error_at(
+                        k,
+                        format!(
+                            "fix ave/spatial: units must be box, lattice or reduced, found '{o}'"
+                        ),
+                    )),
                 }
             }
             "region" if style == "ave/spatial" => region = Some(st.region(cmd, k, &v)?),
             "norm" => {}
-            _ => return Err(cmd.error_at(k - 1, format!("fix {style}: keyword '{kw}' is not supported"))),
+            _ => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("fix {style}: keyword '{kw}' is not supported"),
+                ))
+            }
         }
         k += 2;
     }
@@ -398,7 +515,11 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
     }
     if let Some(f) = file.as_mut() {
         if style == "ave/time" {
-            let _ = writeln!(f, "# Time-averaged data for fix {id}\n# TimeStep {}", values.join(" "));
+            let _ = writeln!(
+                f,
+                "# Time-averaged data for fix {id}\n# TimeStep {}",
+                values.join(" ")
+            );
         } else {
             let _ = writeln!(
                 f,
@@ -456,14 +577,27 @@ fn sample_step(s: u64, every: u64, repeat: u64, freq: u64) -> bool {
 
 /// Runs the output fixes for the end of step `step` (called with the fixes taken out of
 /// the state, so formulas can still read the state).
-pub fn end_of_step(fixes: &mut [HostFix], st: &State, data: Data, interp: &mut Interpreter) -> Result<()> {
+pub fn end_of_step(
+    fixes: &mut [HostFix],
+    st: &State,
+    data: Data,
+    interp: &mut Interpreter,
+) -> Result<()> {
     let step = data.step;
     for f in fixes.iter_mut() {
         let loc = f.loc.clone();
         let at = |e: ScriptError| e.or_at(&loc);
-        let mut ctx = Ctx { data: Some(data), st };
+        let mut ctx = Ctx {
+            data: Some(data),
+            st,
+        };
         match &mut f.kind {
-            HostKind::Print { every, text, file, screen } => {
+            HostKind::Print {
+                every,
+                text,
+                file,
+                screen,
+            } => {
                 if step % *every != 0 {
                     continue;
                 }
@@ -476,7 +610,18 @@ pub fn end_of_step(fixes: &mut [HostFix], st: &State, data: Data, interp: &mut I
                     interp.output().message(&line);
                 }
             }
-            HostKind::AveTime { every, repeat, freq, values, sum, n, running, total, windows, file } => {
+            HostKind::AveTime {
+                every,
+                repeat,
+                freq,
+                values,
+                sum,
+                n,
+                running,
+                total,
+                windows,
+                file,
+            } => {
                 if !sample_step(step, *every, *repeat, *freq) {
                     continue;
                 }
@@ -522,7 +667,11 @@ pub fn end_of_step(fixes: &mut [HostFix], st: &State, data: Data, interp: &mut I
 /// Bin edges (lo, number of bins) along the axis, in the units of the coordinates binned.
 fn bins(sp: &Spatial, data: &Data) -> (f64, usize) {
     let a = sp.axis;
-    let (blo, bhi) = if sp.reduced { (0.0, 1.0) } else { (data.domain.lo[a], data.domain.hi[a]) };
+    let (blo, bhi) = if sp.reduced {
+        (0.0, 1.0)
+    } else {
+        (data.domain.lo[a], data.domain.hi[a])
+    };
     let o = match sp.origin {
         Origin::Lower => blo,
         Origin::Upper => bhi,
@@ -551,7 +700,12 @@ fn bins(sp: &Spatial, data: &Data) -> (f64, usize) {
     (lo, (((hi - lo) / d) + 0.5) as usize)
 }
 
-fn spatial_sample(sp: &mut Spatial, group: u32, ctx: &mut Ctx, interp: &mut Interpreter) -> Result<()> {
+fn spatial_sample(
+    sp: &mut Spatial,
+    group: u32,
+    ctx: &mut Ctx,
+    interp: &mut Interpreter,
+) -> Result<()> {
     let data = ctx.d()?;
     let (lo, nb) = bins(sp, &data);
     if sp.count.len() != nb {
@@ -568,12 +722,16 @@ fn spatial_sample(sp: &mut Spatial, group: u32, ctx: &mut Ctx, interp: &mut Inte
             interp.atom_variable(name, ctx)?
         } else if let Some(c) = v.strip_prefix("c_") {
             let st = ctx.st;
-            let c = st
-                .compute(c)
-                .ok_or_else(|| ScriptError::new(format!("fix ave/spatial: compute '{c}' does not exist")))?;
+            let c = st.compute(c).ok_or_else(|| {
+                ScriptError::new(format!("fix ave/spatial: compute '{c}' does not exist"))
+            })?;
             ctx.peratom(interp, c)?
         } else if v == "density/number" || v == "density/mass" {
-            if v == "density/number" { vec![1.0; n] } else { (0..n).map(|i| data.mass(i)).collect() }
+            if v == "density/number" {
+                vec![1.0; n]
+            } else {
+                (0..n).map(|i| data.mass(i)).collect()
+            }
         } else {
             data.field(v)
                 .ok_or_else(|| ScriptError::new(format!("fix ave/spatial: unknown value '{v}'")))?
@@ -620,8 +778,11 @@ fn spatial_output(sp: &mut Spatial, step: u64, data: &Data) {
         (sp.count.clone(), sp.sums.clone(), sp.samples)
     };
     let a = sp.axis;
-    let binvol = if sp.reduced { sp.delta * data.domain.length()[a] } else { sp.delta }
-        * data.domain.volume()
+    let binvol = if sp.reduced {
+        sp.delta * data.domain.length()[a]
+    } else {
+        sp.delta
+    } * data.domain.volume()
         / data.domain.length()[a];
     if let Some(w) = sp.file.as_mut() {
         let _ = writeln!(w, "{step} {nb}");
@@ -650,6 +811,8 @@ fn spatial_output(sp: &mut Spatial, step: u64, data: &Data) {
         let _ = w.flush();
     }
     sp.count.iter_mut().for_each(|c| *c = 0.0);
-    sp.sums.iter_mut().for_each(|s| s.iter_mut().for_each(|x| *x = 0.0));
+    sp.sums
+        .iter_mut()
+        .for_each(|s| s.iter_mut().for_each(|x| *x = 0.0));
     sp.samples = 0;
 }

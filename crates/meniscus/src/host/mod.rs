@@ -246,9 +246,9 @@ impl lmp_script::Host for Meniscus {
     fn execute(&mut self, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
         match cmd.name() {
             "units" | "dimension" | "boundary" | "atom_style" | "atom_modify" | "lattice"
-            | "region" | "create_box" | "create_atoms" | "mass" | "set" | "group"
-            | "velocity" | "displace_atoms" | "newton" | "processors" | "comm_modify"
-            | "comm_style" | "neighbor" | "neigh_modify" | "timestep" | "package" | "suffix"
+            | "region" | "create_box" | "create_atoms" | "mass" | "set" | "group" | "velocity"
+            | "displace_atoms" | "newton" | "processors" | "comm_modify" | "comm_style"
+            | "neighbor" | "neigh_modify" | "timestep" | "package" | "suffix"
             | "reset_timestep" | "run_style" | "timer" => setup::execute(self, interp, cmd),
             "pair_style" | "pair_coeff" => pair::execute(self, cmd),
             "fix" | "unfix" => fixes::execute(self, interp, cmd),
@@ -320,7 +320,12 @@ impl lmp_script::Host for Meniscus {
         self.ctx().atom_vector(interp, field)
     }
 
-    fn group_function(&mut self, interp: &mut Interpreter, name: &str, args: &[&str]) -> Result<f64> {
+    fn group_function(
+        &mut self,
+        interp: &mut Interpreter,
+        name: &str,
+        args: &[&str],
+    ) -> Result<f64> {
         self.ctx().group_function(interp, name, args)
     }
 

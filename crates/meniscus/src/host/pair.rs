@@ -18,10 +18,37 @@ pub struct PairState {
 
 /// LAMMPS pair styles that are not SPH (named in the error as valid but unsupported).
 const OTHER_STYLES: &[&str] = &[
-    "lj/cut", "lj/cut/coul/cut", "lj/cut/coul/long", "lj/charmm/coul/long", "eam", "eam/alloy",
-    "morse", "soft", "table", "dpd", "dpd/tstat", "zero", "born", "buck", "coul/cut",
-    "coul/long", "yukawa", "gauss", "lj96/cut", "lj/expand", "lj/smooth", "tersoff", "sw",
-    "meam", "reax/c", "airebo", "gran/hooke", "colloid", "beck", "mie/cut", "sph/lj/gpu",
+    "lj/cut",
+    "lj/cut/coul/cut",
+    "lj/cut/coul/long",
+    "lj/charmm/coul/long",
+    "eam",
+    "eam/alloy",
+    "morse",
+    "soft",
+    "table",
+    "dpd",
+    "dpd/tstat",
+    "zero",
+    "born",
+    "buck",
+    "coul/cut",
+    "coul/long",
+    "yukawa",
+    "gauss",
+    "lj96/cut",
+    "lj/expand",
+    "lj/smooth",
+    "tersoff",
+    "sw",
+    "meam",
+    "reax/c",
+    "airebo",
+    "gran/hooke",
+    "colloid",
+    "beck",
+    "mie/cut",
+    "sph/lj/gpu",
 ];
 
 /// Dispatches pair_style and pair_coeff.
@@ -57,7 +84,10 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     let hybrid = matches!(first, "hybrid" | "hybrid/overlay");
     let start = if hybrid { 2 } else { 1 };
     if hybrid && cmd.words.len() < 3 {
-        return Err(cmd.error_at(0, format!("pair_style {first}: needs at least one sub-style")));
+        return Err(cmd.error_at(
+            0,
+            format!("pair_style {first}: needs at least one sub-style"),
+        ));
     }
     let mut styles = Vec::new();
     let mut k = start;
@@ -67,16 +97,33 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         let mut every = 0;
         if kind.takes_every() {
             let w = cmd.words.get(k + 1).ok_or_else(|| {
-                cmd.error_at(k - 1, format!("pair style {name}: needs the number of steps between sums (e.g. {name} 1)"))
+                cmd.error_at(
+                    k - 1,
+                    format!(
+                        "pair style {name}: needs the number of steps between sums (e.g. {name} 1)"
+                    ),
+                )
             })?;
             every = w.text.parse::<u64>().map_err(|_| {
-                cmd.error_at(k, format!("pair style {name}: expected an integer step count, found '{}'", w.text))
+                cmd.error_at(
+                    k,
+                    format!(
+                        "pair style {name}: expected an integer step count, found '{}'",
+                        w.text
+                    ),
+                )
             })?;
             k += 1;
         }
         k += 1;
         if !hybrid && k < cmd.words.len() {
-            return Err(cmd.error_at(k - 1, format!("pair_style {name}: unexpected argument '{}'", cmd.words[k].text)));
+            return Err(cmd.error_at(
+                k - 1,
+                format!(
+                    "pair_style {name}: unexpected argument '{}'",
+                    cmd.words[k].text
+                ),
+            ));
         }
         styles.push(StyleEntry { kind, every });
     }
@@ -96,7 +143,10 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     cmd.expect_args(2, usize::MAX)?;
     let sim = need_sim(&mut m.sim, cmd)?;
     let (Some(ff), Some(ps)) = (sim.forcefield.as_mut(), m.st.pair.as_mut()) else {
-        return Err(ScriptError::at(cmd.loc(), "pair_coeff command before pair_style is defined"));
+        return Err(ScriptError::at(
+            cmd.loc(),
+            "pair_coeff command before pair_style is defined",
+        ));
     };
     let nt = ps.ntypes as u32;
     let (ilo, ihi) = type_range(cmd, 0, nt)?;
@@ -126,7 +176,13 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         k = 4;
         let kind = StyleKind::from_name(&w.text).ok_or_else(|| style_error(cmd, 2, &w.text))?;
         if !ff.styles().iter().any(|s| s.kind == kind) {
-            return Err(cmd.error_at(2, format!("pair_coeff: style '{}' is not on the pair_style line", w.text)));
+            return Err(cmd.error_at(
+                2,
+                format!(
+                    "pair_coeff: style '{}' is not on the pair_style line",
+                    w.text
+                ),
+            ));
         }
         kind
     } else {
@@ -145,7 +201,11 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     if kind == StyleKind::HeatConductionPhaseChange && words.len() == 4 {
         clamp_words = Some((k + 2, k + 3));
     }
-    let take = if clamp_words.is_some() { 2 } else { words.len() };
+    let take = if clamp_words.is_some() {
+        2
+    } else {
+        words.len()
+    };
     for (q, w) in words.iter().take(take).enumerate() {
         nums.push(parse_number(&w.text).ok_or_else(|| {
             cmd.error_at(
@@ -160,7 +220,11 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         })?);
     }
     if nums.len() != names.len() {
-        let at = if nums.len() > names.len() { k + names.len() - 1 } else { cmd.words.len() - 2 };
+        let at = if nums.len() > names.len() {
+            k + names.len() - 1
+        } else {
+            cmd.words.len() - 2
+        };
         return Err(cmd.error_at(
             at,
             format!(
@@ -192,7 +256,8 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             }
         };
         let c = Coeff::from_numbers(kind, &nums, clamp).map_err(|e| engine_err(cmd, e))?;
-        ff.set_coeff(kind, i, j, c).map_err(|e| engine_err(cmd, e))?;
+        ff.set_coeff(kind, i, j, c)
+            .map_err(|e| engine_err(cmd, e))?;
         mark(ps, i, j);
     }
     sim.invalidate();
@@ -200,7 +265,12 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
 }
 
 fn num(cmd: &Command, i: usize, t: &str) -> Result<f64> {
-    parse_number(t).ok_or_else(|| cmd.error_at(i - 1, format!("pair_coeff: expected a number or NULL, found '{t}'")))
+    parse_number(t).ok_or_else(|| {
+        cmd.error_at(
+            i - 1,
+            format!("pair_coeff: expected a number or NULL, found '{t}'"),
+        )
+    })
 }
 
 fn mark(ps: &mut PairState, i: u32, j: u32) {

@@ -19,7 +19,12 @@ struct StepHooks<'a> {
 }
 
 impl sph::Hooks for StepHooks<'_> {
-    fn eval(&mut self, field: FieldId, view: &View, out: &mut [f64]) -> std::result::Result<(), String> {
+    fn eval(
+        &mut self,
+        field: FieldId,
+        view: &View,
+        out: &mut [f64],
+    ) -> std::result::Result<(), String> {
         let name = self
             .st
             .fields
@@ -37,13 +42,20 @@ impl sph::Hooks for StepHooks<'_> {
             type_mass: &self.type_mass,
             per_type_mass: self.per_type_mass,
         };
-        let mut ctx = Ctx { data: Some(data), st: self.st };
+        let mut ctx = Ctx {
+            data: Some(data),
+            st: self.st,
+        };
         let v = self
             .interp
             .atom_variable(&name, &mut ctx)
             .map_err(|e| format!("variable '{name}': {}", e.message))?;
         if v.len() != out.len() {
-            return Err(format!("variable '{name}' gave {} values for {} particles", v.len(), out.len()));
+            return Err(format!(
+                "variable '{name}' gave {} values for {} particles",
+                v.len(),
+                out.len()
+            ));
         }
         out.copy_from_slice(&v);
         Ok(())
@@ -104,11 +116,19 @@ fn parse(cmd: &Command, step: u64) -> Result<Opts> {
     }
     if upto {
         if n < step {
-            return Err(cmd.error_at(0, format!("run upto {n}: the current step {step} is already past it")));
+            return Err(cmd.error_at(
+                0,
+                format!("run upto {n}: the current step {step} is already past it"),
+            ));
         }
         n -= step;
     }
-    Ok(Opts { n, pre, post, every })
+    Ok(Opts {
+        n,
+        pre,
+        post,
+        every,
+    })
 }
 
 /// Progress on stderr: a bar on a terminal, otherwise a line every 30 s.
@@ -126,12 +146,21 @@ impl Progress {
         let bar = (st.progress_bar && total > 0).then(|| {
             let b = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
             b.set_style(
-                ProgressStyle::with_template("{bar:30.cyan/blue} {pos}/{len} steps  {msg}  ETA {eta}")
-                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+                ProgressStyle::with_template(
+                    "{bar:30.cyan/blue} {pos}/{len} steps  {msg}  ETA {eta}",
+                )
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
             );
             b
         });
-        Progress { bar, lines: st.progress_lines, last_line: Instant::now(), start: Instant::now(), total, natoms }
+        Progress {
+            bar,
+            lines: st.progress_lines,
+            last_line: Instant::now(),
+            start: Instant::now(),
+            total,
+            natoms,
+        }
     }
 
     fn tick(&mut self, done: u64, step: u64, time: f64) {
@@ -140,11 +169,19 @@ impl Progress {
         if let Some(b) = &self.bar {
             b.set_position(done);
             if done % 10 == 0 || done == self.total {
-                b.set_message(format!("step {step}  t = {}  {:.3e} particle-steps/s", meniscus_io::fmt_g(time), rate));
+                b.set_message(format!(
+                    "step {step}  t = {}  {:.3e} particle-steps/s",
+                    meniscus_io::fmt_g(time),
+                    rate
+                ));
             }
         } else if self.lines && self.last_line.elapsed().as_secs() >= 30 {
             self.last_line = Instant::now();
-            let eta = if done > 0 { el / done as f64 * (self.total - done) as f64 } else { 0.0 };
+            let eta = if done > 0 {
+                el / done as f64 * (self.total - done) as f64
+            } else {
+                0.0
+            };
             eprintln!(
                 "[meniscus] step {step} ({done}/{} of this run), t = {}, {:.3e} particle-steps/s, ETA {:.0} s",
                 self.total,
@@ -164,12 +201,18 @@ impl Progress {
 
 /// Thermo line bookkeeping within one run.
 fn thermo_line(st: &State, sim: &Simulation, interp: &mut Interpreter, header: bool) -> Result<()> {
-    let mut ctx = Ctx { data: Some(Data::from_sim(sim)), st };
+    let mut ctx = Ctx {
+        data: Some(Data::from_sim(sim)),
+        st,
+    };
     if header {
         let h = st.thermo.header();
         interp.output().message(&h);
     }
-    let line = st.thermo.line(&mut ctx, interp)?;
+    let line = st.thermo.line(&mut ctx, interp).map_err(|e| ScriptError {
+        message: format!("thermo output: {}", e.message),
+        loc: e.loc,
+    })?;
     interp.output().message(&line);
     Ok(())
 }
@@ -189,7 +232,10 @@ fn output(
     }
     for d in dumps.iter_mut() {
         if dump::due(d, sim.step, setup) {
-            let mut ctx = Ctx { data: Some(data), st };
+            let mut ctx = Ctx {
+                data: Some(data),
+                st,
+            };
             dump::write(d, &mut ctx, interp)?;
         }
     }
@@ -205,7 +251,11 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     let mut left = o.n;
     let mut first = true;
     loop {
-        let this = if o.every.is_some() { chunk.min(left) } else { left };
+        let this = if o.every.is_some() {
+            chunk.min(left)
+        } else {
+            left
+        };
         run_chunk(m, interp, cmd, this, first || o.pre, o.post)?;
         left -= this;
         first = false;
@@ -224,7 +274,14 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     Ok(())
 }
 
-fn run_chunk(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command, n: u64, pre: bool, post: bool) -> Result<()> {
+fn run_chunk(
+    m: &mut Meniscus,
+    interp: &mut Interpreter,
+    cmd: &Command,
+    n: u64,
+    pre: bool,
+    post: bool,
+) -> Result<()> {
     let Meniscus { sim, st } = m;
     let sim = sim.as_mut().expect("checked by the caller");
     let mut dumps = std::mem::take(&mut st.dumps);
@@ -264,7 +321,8 @@ fn chunk_loop(
             per_type_mass: sim.per_type_mass,
         };
         if pre || sim.neighbor_list().offsets.is_empty() {
-            sim.setup(&mut hooks).map_err(|e| fail(sim, st, &mut *hooks.interp, cmd, e))?;
+            sim.setup(&mut hooks)
+                .map_err(|e| fail(sim, st, &mut *hooks.interp, cmd, e))?;
         }
     }
     let _ = t_setup;
@@ -317,7 +375,11 @@ fn chunk_loop(
         rayon::current_num_threads()
     ));
     if post {
-        let rate = if loop_time > 0.0 { (n as f64 * natoms as f64) / loop_time } else { 0.0 };
+        let rate = if loop_time > 0.0 {
+            (n as f64 * natoms as f64) / loop_time
+        } else {
+            0.0
+        };
         let t = sim.timings;
         let rows = [
             ("Neigh", t.neighbor - timings0.neighbor),
@@ -342,7 +404,11 @@ fn chunk_loop(
         out.message("---------+------------+-------");
         let other = loop_time - rows.iter().map(|r| r.1).sum::<f64>();
         for (name, s) in rows.iter().copied().chain([("Other", other.max(0.0))]) {
-            let pct = if loop_time > 0.0 { 100.0 * s / loop_time } else { 0.0 };
+            let pct = if loop_time > 0.0 {
+                100.0 * s / loop_time
+            } else {
+                0.0
+            };
             out.message(&format!("{name:<9}| {s:>10.4} | {pct:5.1}"));
         }
         out.message("");
@@ -351,7 +417,13 @@ fn chunk_loop(
 }
 
 /// A failed set-up or step: on a blow-up the last good state goes next to the log.
-fn fail(sim: &Simulation, st: &State, interp: &mut Interpreter, cmd: &Command, e: SphError) -> ScriptError {
+fn fail(
+    sim: &Simulation,
+    st: &State,
+    interp: &mut Interpreter,
+    cmd: &Command,
+    e: SphError,
+) -> ScriptError {
     let mut msg = format!("run: {e}");
     if matches!(e, SphError::BlowUp { .. }) {
         let dir = interp
@@ -363,8 +435,19 @@ fn fail(sim: &Simulation, st: &State, interp: &mut Interpreter, cmd: &Command, e
         let path = dir.join("meniscus.last_good.data");
         match sim.last_good() {
             Some(snap) => {
-                let style = if sim.per_type_mass { super::AtomStyle::Meso } else { super::AtomStyle::Multiphase };
-                let text = super::data::format_data(&snap.particles, &snap.domain, sim.ntypes, style, &sim.type_mass, snap.step);
+                let style = if sim.per_type_mass {
+                    super::AtomStyle::Meso
+                } else {
+                    super::AtomStyle::Multiphase
+                };
+                let text = super::data::format_data(
+                    &snap.particles,
+                    &snap.domain,
+                    sim.ntypes,
+                    style,
+                    &sim.type_mass,
+                    snap.step,
+                );
                 match std::fs::write(&path, text) {
                     Ok(()) => msg.push_str(&format!(
                         "\nthe last good state (step {}) was written to {} (read it back with read_data)",

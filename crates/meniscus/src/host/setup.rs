@@ -57,7 +57,13 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             cmd.expect_args(1, 1)?;
             let dt = cmd.f64_arg(0, "time step")?;
             if dt < 0.0 || !dt.is_finite() {
-                return Err(cmd.error_at(0, format!("timestep: must not be negative, found {}", cmd.words[1].text)));
+                return Err(cmd.error_at(
+                    0,
+                    format!(
+                        "timestep: must not be negative, found {}",
+                        cmd.words[1].text
+                    ),
+                ));
             }
             m.st.dt = Some(dt);
             if let Some(s) = m.sim.as_mut() {
@@ -73,7 +79,12 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
             }
             match cmd.words[2].text.as_str() {
                 "bin" | "nsq" | "multi" => {}
-                o => return Err(cmd.error_at(1, format!("neighbor: expected bin, nsq or multi, found '{o}'"))),
+                o => {
+                    return Err(cmd.error_at(
+                        1,
+                        format!("neighbor: expected bin, nsq or multi, found '{o}'"),
+                    ))
+                }
             }
             m.st.skin = (skin > 0.0).then_some(skin);
             if let Some(s) = m.sim.as_mut() {
@@ -93,7 +104,13 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
         "run_style" => {
             cmd.expect_args(1, usize::MAX)?;
             if cmd.words[1].text != "verlet" {
-                return Err(cmd.error_at(0, format!("run_style '{}' is not supported (only verlet)", cmd.words[1].text)));
+                return Err(cmd.error_at(
+                    0,
+                    format!(
+                        "run_style '{}' is not supported (only verlet)",
+                        cmd.words[1].text
+                    ),
+                ));
             }
             Ok(())
         }
@@ -143,7 +160,10 @@ fn boundary(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             [c] => one(*c),
             [c, d] if c == d => one(*c),
             [c, d] if one(*c).is_some() && one(*d).is_some() => {
-                return Err(cmd.error_at(a, format!("boundary '{t}': different styles on the two faces are not supported")))
+                return Err(cmd.error_at(
+                    a,
+                    format!("boundary '{t}': different styles on the two faces are not supported"),
+                ))
             }
             _ => None,
         };
@@ -168,13 +188,21 @@ fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<
     }
     let style = LatticeStyle::from_name(name).ok_or_else(|| {
         if matches!(name, "hcp" | "diamond" | "custom" | "sc2") {
-            cmd.error_at(0, format!("lattice style '{name}' is a valid LAMMPS style that meniscus does not support"))
+            cmd.error_at(
+                0,
+                format!(
+                    "lattice style '{name}' is a valid LAMMPS style that meniscus does not support"
+                ),
+            )
         } else {
             cmd.error_at(0, format!("unknown lattice style '{name}'"))
         }
     })?;
     if style.is_2d() != (m.st.dim == 2) {
-        return Err(cmd.error_at(0, format!("lattice style '{name}' does not fit dimension {}", m.st.dim)));
+        return Err(cmd.error_at(
+            0,
+            format!("lattice style '{name}' does not fit dimension {}", m.st.dim),
+        ));
     }
     let mut l = Lattice::new(style, scale, m.st.units == Units::Lj, m.st.dim);
     let mut k = 3;
@@ -199,19 +227,33 @@ fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<
                 };
                 for a in 0..3 {
                     if cmd.i64_arg(k + 1 + a, "orient")? != want[a] {
-                        return Err(cmd.error_at(k + 1 + a, "lattice orient: only the default orientation is supported"));
+                        return Err(cmd.error_at(
+                            k + 1 + a,
+                            "lattice orient: only the default orientation is supported",
+                        ));
                     }
                 }
                 k += 5;
             }
             "spacing" | "a1" | "a2" | "a3" | "basis" | "triclinic/general" => {
-                return Err(cmd.error_at(k - 1, format!("lattice keyword '{}' is not supported", cmd.words[k].text)))
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("lattice keyword '{}' is not supported", cmd.words[k].text),
+                ))
             }
             o => return Err(cmd.error_at(k - 1, format!("lattice: unknown keyword '{o}'"))),
         }
     }
     let sp = l.spacing();
-    say(interp, format!("Lattice spacing in x,y,z = {} {} {}", g(sp.x), g(sp.y), g(sp.z)));
+    say(
+        interp,
+        format!(
+            "Lattice spacing in x,y,z = {} {} {}",
+            g(sp.x),
+            g(sp.y),
+            g(sp.z)
+        ),
+    );
     m.st.lattice = Some(l);
     Ok(())
 }
@@ -226,12 +268,22 @@ fn say(interp: &mut Interpreter, text: String) {
 }
 
 /// One region coordinate: number, INF/-INF or EDGE (the box face).
-fn coord(m: &Meniscus, cmd: &Command, i: usize, axis: usize, upper: bool, scale: f64) -> Result<f64> {
+fn coord(
+    m: &Meniscus,
+    cmd: &Command,
+    i: usize,
+    axis: usize,
+    upper: bool,
+    scale: f64,
+) -> Result<f64> {
     let t = cmd.arg(i, "coordinate")?.text.as_str();
     match t {
         "INF" | "-INF" | "EDGE" => {
             let sim = m.sim.as_ref().ok_or_else(|| {
-                cmd.error_at(i, format!("region: {t} needs the simulation box (create it first)"))
+                cmd.error_at(
+                    i,
+                    format!("region: {t} needs the simulation box (create it first)"),
+                )
             })?;
             Ok(match t {
                 "EDGE" if upper => sim.domain.hi[axis],
@@ -261,7 +313,12 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             n as usize + 1
         }
         "prism" | "plane" | "cone" | "ellipsoid" => {
-            return Err(cmd.error_at(1, format!("region style '{style}' is a valid LAMMPS style that meniscus does not support")))
+            return Err(cmd.error_at(
+                1,
+                format!(
+                    "region style '{style}' is a valid LAMMPS style that meniscus does not support"
+                ),
+            ))
         }
         o => return Err(cmd.error_at(1, format!("unknown region style '{o}'"))),
     };
@@ -278,7 +335,10 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 outside = match cmd.arg(k, "in or out")?.text.as_str() {
                     "in" => false,
                     "out" => true,
-                    o => return Err(cmd.error_at(k, format!("region side: expected in or out, found '{o}'"))),
+                    o => {
+                        return Err(cmd
+                            .error_at(k, format!("region side: expected in or out, found '{o}'")))
+                    }
                 };
                 k += 2;
             }
@@ -286,12 +346,20 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 lattice_units = match cmd.arg(k, "box or lattice")?.text.as_str() {
                     "box" => false,
                     "lattice" => true,
-                    o => return Err(cmd.error_at(k, format!("region units: expected box or lattice, found '{o}'"))),
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("region units: expected box or lattice, found '{o}'"),
+                        ))
+                    }
                 };
                 k += 2;
             }
             "move" | "rotate" | "open" => {
-                return Err(cmd.error_at(k - 1, format!("region keyword '{}' is not supported", cmd.words[k].text)))
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("region keyword '{}' is not supported", cmd.words[k].text),
+                ))
             }
             o => return Err(cmd.error_at(k - 1, format!("region: unknown keyword '{o}'"))),
         }
@@ -309,7 +377,9 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 lo[a] = coord(m, cmd, 2 + 2 * a, a, false, s[a])?;
                 hi[a] = coord(m, cmd, 3 + 2 * a, a, true, s[a])?;
                 if lo[a] > hi[a] {
-                    return Err(cmd.error_at(2 + 2 * a, "region block: lower bound above upper bound"));
+                    return Err(
+                        cmd.error_at(2 + 2 * a, "region block: lower bound above upper bound")
+                    );
                 }
             }
             ShapeKind::Block { lo, hi }
@@ -331,7 +401,12 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 "x" => 0,
                 "y" => 1,
                 "z" => 2,
-                o => return Err(cmd.error_at(2, format!("region cylinder: axis must be x, y or z, found '{o}'"))),
+                o => {
+                    return Err(cmd.error_at(
+                        2,
+                        format!("region cylinder: axis must be x, y or z, found '{o}'"),
+                    ))
+                }
             };
             let (a1, a2) = match axis {
                 0 => (1, 2),
@@ -346,7 +421,14 @@ fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             }
             let lo = coord(m, cmd, 6, axis, false, s[axis])?;
             let hi = coord(m, cmd, 7, axis, true, s[axis])?;
-            ShapeKind::Cylinder { axis, c1, c2, r, lo, hi }
+            ShapeKind::Cylinder {
+                axis,
+                c1,
+                c2,
+                r,
+                lo,
+                hi,
+            }
         }
         _ => {
             let mut v = Vec::new();
@@ -384,25 +466,47 @@ fn create_box(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Resu
         return Err(cmd.error_at(1, "create_box: the box region must be finite"));
     }
     let style = m.st.atom_style.ok_or_else(|| {
-        cmd.error_at(0, "create_box: set atom_style meso or meso/multiphase first")
+        cmd.error_at(
+            0,
+            "create_box: set atom_style meso or meso/multiphase first",
+        )
     })?;
     make_sim(m, cmd, lo, hi, n as u32, style)?;
     let sim = m.sim.as_ref().expect("just made");
     let (l, h) = (sim.domain.lo, sim.domain.hi);
-    say(interp, format!(
-        "Created orthogonal box = ({} {} {}) to ({} {} {})",
-        g(l.x), g(l.y), g(l.z), g(h.x), g(h.y), g(h.z)
-    ));
+    say(
+        interp,
+        format!(
+            "Created orthogonal box = ({} {} {}) to ({} {} {})",
+            g(l.x),
+            g(l.y),
+            g(l.z),
+            g(h.x),
+            g(h.y),
+            g(h.z)
+        ),
+    );
     Ok(())
 }
 
 /// Creates the engine simulation for a box.
-pub fn make_sim(m: &mut Meniscus, cmd: &Command, lo: DVec3, hi: DVec3, ntypes: u32, style: AtomStyle) -> Result<()> {
+pub fn make_sim(
+    m: &mut Meniscus,
+    cmd: &Command,
+    lo: DVec3,
+    hi: DVec3,
+    ntypes: u32,
+    style: AtomStyle,
+) -> Result<()> {
     if m.st.dim == 2 && m.st.boundary[2] != Boundary::Periodic {
-        return Err(ScriptError::at(cmd.loc(), "a 2-D simulation needs a periodic z boundary (boundary x y p)"));
+        return Err(ScriptError::at(
+            cmd.loc(),
+            "a 2-D simulation needs a periodic z boundary (boundary x y p)",
+        ));
     }
     let domain = Domain::new(m.st.dim, lo, hi, m.st.boundary);
-    let mut sim = Simulation::new(domain, ntypes, style == AtomStyle::Meso).map_err(|e| engine_err(cmd, e))?;
+    let mut sim = Simulation::new(domain, ntypes, style == AtomStyle::Meso)
+        .map_err(|e| engine_err(cmd, e))?;
     sim.dt = m.st.dt.unwrap_or(m.st.units.default_dt());
     sim.neighbor.skin = m.st.skin;
     m.sim = Some(sim);
@@ -412,7 +516,10 @@ pub fn make_sim(m: &mut Meniscus, cmd: &Command, lo: DVec3, hi: DVec3, ntypes: u
 fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
     cmd.expect_args(2, usize::MAX)?;
     if m.sim.is_none() {
-        return Err(ScriptError::at(cmd.loc(), "create_atoms command before the simulation box is defined (use create_box first)"));
+        return Err(ScriptError::at(
+            cmd.loc(),
+            "create_atoms command before the simulation box is defined (use create_box first)",
+        ));
     }
     let ntypes = m.sim.as_ref().map_or(0, |s| s.ntypes);
     let (t, _) = type_range(cmd, 0, ntypes)?;
@@ -430,7 +537,11 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
             k = 4;
         }
         "single" => {
-            single = Some([cmd.f64_arg(2, "x")?, cmd.f64_arg(3, "y")?, cmd.f64_arg(4, "z")?]);
+            single = Some([
+                cmd.f64_arg(2, "x")?,
+                cmd.f64_arg(3, "y")?,
+                cmd.f64_arg(4, "z")?,
+            ]);
             k = 6;
         }
         "random" => {
@@ -446,7 +557,12 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
             random = Some((n as u64, seed as u64));
             k = 6;
         }
-        o => return Err(cmd.error_at(1, format!("create_atoms: expected box, region, single or random, found '{o}'"))),
+        o => {
+            return Err(cmd.error_at(
+                1,
+                format!("create_atoms: expected box, region, single or random, found '{o}'"),
+            ))
+        }
     }
     let mut box_units = false;
     while k < cmd.words.len() {
@@ -455,11 +571,21 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
                 box_units = match cmd.arg(k, "box or lattice")?.text.as_str() {
                     "box" => true,
                     "lattice" => false,
-                    o => return Err(cmd.error_at(k, format!("create_atoms units: expected box or lattice, found '{o}'"))),
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("create_atoms units: expected box or lattice, found '{o}'"),
+                        ))
+                    }
                 };
                 k += 2;
             }
-            o => return Err(cmd.error_at(k - 1, format!("create_atoms: keyword '{o}' is not supported"))),
+            o => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("create_atoms: keyword '{o}' is not supported"),
+                ))
+            }
         }
     }
     let sp = m.st.lattice_spacing();
@@ -477,7 +603,10 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
         while made < n {
             tries += 1;
             if tries > 1000 * (n + 10) {
-                return Err(ScriptError::at(cmd.loc(), "create_atoms random: could not place the atoms inside the region"));
+                return Err(ScriptError::at(
+                    cmd.loc(),
+                    "create_atoms random: could not place the atoms inside the region",
+                ));
             }
             let mut p = DVec3::ZERO;
             for a in 0..dom.dim {
@@ -493,7 +622,10 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
         }
     } else {
         let lat = m.st.lattice.as_ref().ok_or_else(|| {
-            ScriptError::at(cmd.loc(), "create_atoms: no lattice is defined (use the lattice command first)")
+            ScriptError::at(
+                cmd.loc(),
+                "create_atoms: no lattice is defined (use the lattice command first)",
+            )
         })?;
         let closed = [0, 1, 2].map(|a| dom.boundary[a] != Boundary::Periodic);
         points = lat.points(dom.lo, dom.hi, dom.dim, closed);
@@ -503,7 +635,8 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
     }
     let n = points.len();
     for p in points {
-        sim.add_particle(ParticleInit::new(p, t, 0)).map_err(|e| engine_err(cmd, e))?;
+        sim.add_particle(ParticleInit::new(p, t, 0))
+            .map_err(|e| engine_err(cmd, e))?;
     }
     say(interp, format!("Created {n} atoms"));
     Ok(())
@@ -513,12 +646,18 @@ fn mass(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     cmd.expect_args(2, 2)?;
     let sim = need_sim(&mut m.sim, cmd)?;
     if !sim.per_type_mass {
-        return Err(cmd.error_at(0, "mass: atom_style meso/multiphase has per-atom masses (use set ... mass)"));
+        return Err(cmd.error_at(
+            0,
+            "mass: atom_style meso/multiphase has per-atom masses (use set ... mass)",
+        ));
     }
     let (lo, hi) = type_range(cmd, 0, sim.ntypes)?;
     let v = cmd.f64_arg(1, "mass")?;
     if !(v > 0.0) {
-        return Err(cmd.error_at(1, format!("mass: must be positive, found {}", cmd.words[2].text)));
+        return Err(cmd.error_at(
+            1,
+            format!("mass: must be positive, found {}", cmd.words[2].text),
+        ));
     }
     for t in lo..=hi {
         sim.type_mass[t as usize] = Some(v);
@@ -545,7 +684,10 @@ fn select(m: &Meniscus, cmd: &Command, style_at: usize) -> Result<Vec<bool>> {
         }
         "group" => {
             let g = sim.groups.mask(&id).ok_or_else(|| {
-                cmd.error_at(style_at + 1, format!("{}: group '{id}' does not exist", cmd.name()))
+                cmd.error_at(
+                    style_at + 1,
+                    format!("{}: group '{id}' does not exist", cmd.name()),
+                )
             })?;
             (0..n).map(|i| p.mask[i] & g != 0).collect()
         }
@@ -554,18 +696,34 @@ fn select(m: &Meniscus, cmd: &Command, style_at: usize) -> Result<Vec<bool>> {
             (0..n).map(|i| r.contains(p.x[i])).collect()
         }
         "mol" => return Err(cmd.error_at(style_at, "set mol: molecules are not supported")),
-        o => return Err(cmd.error_at(style_at, format!("{}: expected atom, type, group or region, found '{o}'", cmd.name()))),
+        o => {
+            return Err(cmd.error_at(
+                style_at,
+                format!(
+                    "{}: expected atom, type, group or region, found '{o}'",
+                    cmd.name()
+                ),
+            ))
+        }
     })
 }
 
 /// Values of a number or `v_` atom variable for every owned particle.
-fn values(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command, i: usize, what: &str) -> Result<Vec<f64>> {
+fn values(
+    m: &mut Meniscus,
+    interp: &mut Interpreter,
+    cmd: &Command,
+    i: usize,
+    what: &str,
+) -> Result<Vec<f64>> {
     let n = m.sim.as_ref().map_or(0, |s| s.particles.n_local());
     match super::util::num_or_var(cmd, i, what)? {
         NumOrVar::Num(x) => Ok(vec![x; n]),
         NumOrVar::Var(v) => {
             if interp.variable_style(&v).is_none() {
-                return Err(cmd.error_at(i, format!("{}: variable '{v}' does not exist", cmd.name())));
+                return Err(
+                    cmd.error_at(i, format!("{}: variable '{v}' does not exist", cmd.name()))
+                );
             }
             interp
                 .atom_variable(&v, &mut m.ctx())
@@ -589,7 +747,10 @@ fn set(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> 
                 let frac = cmd.f64_arg(k + 1, "fraction")?;
                 let seed = cmd.i64_arg(k + 2, "seed")?;
                 if !(0.0..=1.0).contains(&frac) || seed <= 0 {
-                    return Err(cmd.error_at(k + 1, "set type/fraction: needs a fraction in [0, 1] and a positive seed"));
+                    return Err(cmd.error_at(
+                        k + 1,
+                        "set type/fraction: needs a fraction in [0, 1] and a positive seed",
+                    ));
                 }
                 let mut rng = Rng::new(seed as u64);
                 let sim = m.sim.as_mut().expect("checked");
@@ -607,7 +768,10 @@ fn set(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> 
                 let v = values(m, interp, cmd, k, &kw)?;
                 let sim = m.sim.as_mut().expect("checked");
                 if kw == "mass" && sim.per_type_mass {
-                    return Err(cmd.error_at(k - 1, "set mass: atom_style meso has per-type masses (use the mass command)"));
+                    return Err(cmd.error_at(
+                        k - 1,
+                        "set mass: atom_style meso has per-type masses (use the mass command)",
+                    ));
                 }
                 let ntypes = sim.ntypes;
                 let p = &mut sim.particles;
@@ -620,13 +784,19 @@ fn set(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> 
                         "type" => {
                             let t = x as i64;
                             if t < 1 || t > ntypes as i64 || x.fract() != 0.0 {
-                                return Err(cmd.error_at(k, format!("set type: type {x} is out of range 1..{ntypes}")));
+                                return Err(cmd.error_at(
+                                    k,
+                                    format!("set type: type {x} is out of range 1..{ntypes}"),
+                                ));
                             }
                             p.kind[i] = t as u32;
                         }
                         "mass" => {
                             if !(x > 0.0) {
-                                return Err(cmd.error_at(k, format!("set mass: must be positive, found {x}")));
+                                return Err(cmd.error_at(
+                                    k,
+                                    format!("set mass: must be positive, found {x}"),
+                                ));
                             }
                             p.mass[i] = x
                         }
@@ -696,7 +866,11 @@ fn group(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()
             let op = a[0].text.as_str();
             if matches!(op, "<" | ">" | "<=" | ">=" | "==" | "!=" | "<>") {
                 let x = cmd.f64_arg(3, "value")?;
-                let y = if op == "<>" { cmd.f64_arg(4, "upper value")? } else { 0.0 };
+                let y = if op == "<>" {
+                    cmd.f64_arg(4, "upper value")?
+                } else {
+                    0.0
+                };
                 for (i, &v) in vals.iter().enumerate() {
                     sel[i] = match op {
                         "<" => v < x,
@@ -717,10 +891,16 @@ fn group(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()
                         (parse_number(t), parse_number(t))
                     };
                     let (Some(lo), Some(hi)) = (lo, hi) else {
-                        return Err(cmd.error_at(3 + k, format!("group {style}: expected a number or a range a:b, found '{t}'")));
+                        return Err(cmd.error_at(
+                            3 + k,
+                            format!("group {style}: expected a number or a range a:b, found '{t}'"),
+                        ));
                     };
                     if style == "type" && (lo < 1.0 || hi > sim.ntypes as f64) {
-                        return Err(cmd.error_at(3 + k, format!("group type: type {t} is out of range 1..{}", sim.ntypes)));
+                        return Err(cmd.error_at(
+                            3 + k,
+                            format!("group type: type {t} is out of range 1..{}", sim.ntypes),
+                        ));
                     }
                     for (i, &v) in vals.iter().enumerate() {
                         sel[i] |= v >= lo && v <= hi;
@@ -756,7 +936,10 @@ fn group(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()
         o => return Err(cmd.error_at(1, format!("group: unknown style '{o}'"))),
     };
     let sim = m.sim.as_mut().expect("checked");
-    let bit = sim.groups.find_or_create(&name).map_err(|e| engine_err(cmd, e))?;
+    let bit = sim
+        .groups
+        .find_or_create(&name)
+        .map_err(|e| engine_err(cmd, e))?;
     let p = &mut sim.particles;
     if matches!(style.as_str(), "clear" | "empty") {
         for i in 0..n {
@@ -789,7 +972,12 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
         "scale" | "ramp" => {
             return Err(cmd.error_at(1, format!("velocity style '{style}' is not supported")))
         }
-        o => return Err(cmd.error_at(1, format!("velocity: expected set, create or zero, found '{o}'"))),
+        o => {
+            return Err(cmd.error_at(
+                1,
+                format!("velocity: expected set, create or zero, found '{o}'"),
+            ))
+        }
     };
     // keywords
     let mut units_box = false;
@@ -803,14 +991,24 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
                 units_box = match cmd.arg(k, "box or lattice")?.text.as_str() {
                     "box" => true,
                     "lattice" => false,
-                    o => return Err(cmd.error_at(k, format!("velocity units: expected box or lattice, found '{o}'"))),
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("velocity units: expected box or lattice, found '{o}'"),
+                        ))
+                    }
                 }
             }
             "dist" => {
                 dist_gauss = match cmd.arg(k, "uniform or gaussian")?.text.as_str() {
                     "gaussian" => true,
                     "uniform" => false,
-                    o => return Err(cmd.error_at(k, format!("velocity dist: expected uniform or gaussian, found '{o}'"))),
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("velocity dist: expected uniform or gaussian, found '{o}'"),
+                        ))
+                    }
                 }
             }
             "mom" => mom = yes_no(cmd, k)?,
@@ -828,7 +1026,11 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
     let sel: Vec<bool> = (0..n).map(|i| sim.particles.mask[i] & g != 0).collect();
     match style.as_str() {
         "set" => {
-            let sp = if units_box { [1.0; 3] } else { m.st.lattice_spacing() };
+            let sp = if units_box {
+                [1.0; 3]
+            } else {
+                m.st.lattice_spacing()
+            };
             let mut comps: [Option<Vec<f64>>; 3] = [None, None, None];
             for a in 0..3 {
                 let w = &cmd.arg(2 + a, "velocity component")?.text;
@@ -856,7 +1058,9 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
         "zero" => {
             let what = cmd.words[3].text.as_str();
             if what != "linear" {
-                return Err(cmd.error_at(2, format!("velocity zero {what}: only linear is supported")));
+                return Err(
+                    cmd.error_at(2, format!("velocity zero {what}: only linear is supported"))
+                );
             }
             let d = super::ctx::Data::from_sim(sim);
             let (mut mt, mut pm) = (0.0, DVec3::ZERO);
@@ -887,7 +1091,11 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
                 if sel[i] {
                     let mut v = DVec3::ZERO;
                     for a in 0..dim {
-                        v[a] = if dist_gauss { rng.normal() } else { rng.uniform() - 0.5 };
+                        v[a] = if dist_gauss {
+                            rng.normal()
+                        } else {
+                            rng.uniform() - 0.5
+                        };
                     }
                     sim.particles.v[i] = v;
                 }
@@ -911,7 +1119,10 @@ fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result
                 }
             }
             let cur = {
-                let m2 = super::ctx::Ctx { data: Some(super::ctx::Data::from_sim(sim)), st: &m.st };
+                let m2 = super::ctx::Ctx {
+                    data: Some(super::ctx::Data::from_sim(sim)),
+                    st: &m.st,
+                };
                 m2.temperature(g)?
             };
             if cur > 0.0 {
@@ -932,23 +1143,36 @@ fn displace(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     let sp = m.st.lattice_spacing();
     let sim = need_sim(&mut m.sim, cmd)?;
     let gname = cmd.words[1].text.clone();
-    let g = sim
-        .groups
-        .mask(&gname)
-        .ok_or_else(|| cmd.error_at(0, format!("displace_atoms: group '{gname}' does not exist")))?;
+    let g = sim.groups.mask(&gname).ok_or_else(|| {
+        cmd.error_at(0, format!("displace_atoms: group '{gname}' does not exist"))
+    })?;
     if cmd.words[2].text != "move" {
-        return Err(cmd.error_at(1, format!("displace_atoms style '{}' is not supported (only move)", cmd.words[2].text)));
+        return Err(cmd.error_at(
+            1,
+            format!(
+                "displace_atoms style '{}' is not supported (only move)",
+                cmd.words[2].text
+            ),
+        ));
     }
     let mut s = sp;
     let mut k = 6;
     while k < cmd.words.len() {
         if cmd.words[k].text != "units" {
-            return Err(cmd.error_at(k - 1, format!("displace_atoms: unknown keyword '{}'", cmd.words[k].text)));
+            return Err(cmd.error_at(
+                k - 1,
+                format!("displace_atoms: unknown keyword '{}'", cmd.words[k].text),
+            ));
         }
         s = match cmd.arg(k, "box or lattice")?.text.as_str() {
             "box" => [1.0; 3],
             "lattice" => sp,
-            o => return Err(cmd.error_at(k, format!("displace_atoms units: expected box or lattice, found '{o}'"))),
+            o => {
+                return Err(cmd.error_at(
+                    k,
+                    format!("displace_atoms units: expected box or lattice, found '{o}'"),
+                ))
+            }
         };
         k += 2;
     }

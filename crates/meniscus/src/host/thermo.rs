@@ -45,8 +45,8 @@ const ONE: &[&str] = &["step", "temp", "epair", "emol", "etotal", "press"];
 const KEYWORDS: &[&str] = &[
     "step", "elapsed", "elaps", "dt", "time", "cpu", "atoms", "temp", "ke", "pe", "etotal",
     "enthalpy", "press", "evdwl", "ecoul", "epair", "emol", "elong", "etail", "ebond", "eangle",
-    "edihed", "eimp", "vol", "lx", "ly", "lz", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi",
-    "density", "xlat", "ylat", "zlat",
+    "edihed", "eimp", "vol", "lx", "ly", "lz", "xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "density",
+    "xlat", "ylat", "zlat",
 ];
 
 fn header_name(kw: &str) -> String {
@@ -119,14 +119,21 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                             || kw.starts_with("c_")
                             || kw.starts_with("f_");
                         if !ok {
-                            return Err(cmd.error_at(k - 1, format!("thermo_style: unknown keyword '{kw}'")));
+                            return Err(cmd
+                                .error_at(k - 1, format!("thermo_style: unknown keyword '{kw}'")));
                         }
                         kws.push(kw.to_string());
                     }
                     t.keywords = kws;
                 }
                 "multi" | "yaml" => {
-                    return Err(cmd.error_at(0, format!("thermo_style {} is not supported (use one or custom)", cmd.words[1].text)))
+                    return Err(cmd.error_at(
+                        0,
+                        format!(
+                            "thermo_style {} is not supported (use one or custom)",
+                            cmd.words[1].text
+                        ),
+                    ))
                 }
                 o => return Err(cmd.error_at(0, format!("thermo_style: unknown style '{o}'"))),
             }
@@ -150,7 +157,10 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                         let which = cmd.arg(k, "line, int, float or N")?.text.clone();
                         let f = cmd.arg(k + 1, "format")?.text.clone();
                         match which.as_str() {
-                            "line" => t.line_format = Some(f.split_whitespace().map(String::from).collect()),
+                            "line" => {
+                                t.line_format =
+                                    Some(f.split_whitespace().map(String::from).collect())
+                            }
                             "int" => t.int_format = Some(f),
                             "float" => t.float_format = Some(f),
                             "none" => {
@@ -168,7 +178,11 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                         }
                         k += 3;
                     }
-                    o => return Err(cmd.error_at(k - 1, format!("thermo_modify: unknown keyword '{o}'"))),
+                    o => {
+                        return Err(
+                            cmd.error_at(k - 1, format!("thermo_modify: unknown keyword '{o}'"))
+                        )
+                    }
                 }
             }
         }

@@ -13,7 +13,10 @@ pub fn type_range(cmd: &Command, i: usize, max: u32) -> Result<(u32, u32)> {
         s.parse::<u32>().map_err(|_| {
             cmd.error_at(
                 i,
-                format!("{}: expected a type or a range (*, n*, *m, m*n), found '{t}'", cmd.name()),
+                format!(
+                    "{}: expected a type or a range (*, n*, *m, m*n), found '{t}'",
+                    cmd.name()
+                ),
             )
         })
     };
@@ -30,7 +33,11 @@ pub fn type_range(cmd: &Command, i: usize, max: u32) -> Result<(u32, u32)> {
             format!(
                 "{}: type {} is out of range 1..{max}",
                 cmd.name(),
-                if lo < 1 || lo > max { t.to_string() } else { t.to_string() }
+                if lo < 1 || lo > max {
+                    t.to_string()
+                } else {
+                    t.to_string()
+                }
             ),
         ));
     }
@@ -41,7 +48,12 @@ pub fn type_range(cmd: &Command, i: usize, max: u32) -> Result<(u32, u32)> {
 pub fn id_range(cmd: &Command, i: usize, max: u64) -> Result<(u64, u64)> {
     let w = cmd.arg(i, "id or range")?;
     let t = w.text.as_str();
-    let bad = || cmd.error_at(i, format!("{}: expected an atom ID or range, found '{t}'", cmd.name()));
+    let bad = || {
+        cmd.error_at(
+            i,
+            format!("{}: expected an atom ID or range, found '{t}'", cmd.name()),
+        )
+    };
     let num = |s: &str, d: u64| -> Result<u64> {
         if s.is_empty() {
             Ok(d)
@@ -87,7 +99,11 @@ pub fn num_or_var(cmd: &Command, i: usize, what: &str) -> Result<NumOrVar> {
     parse_number(&w.text).map(NumOrVar::Num).ok_or_else(|| {
         cmd.error_at(
             i,
-            format!("{}: expected a number or v_name for {what}, found '{}'", cmd.name(), w.text),
+            format!(
+                "{}: expected a number or v_name for {what}, found '{}'",
+                cmd.name(),
+                w.text
+            ),
         )
     })
 }

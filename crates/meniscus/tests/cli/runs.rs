@@ -1,0 +1,296 @@
+//! Scripts that run: the lecture's contact-angle example at tiny resolution, dump and
+//! thermo contents, `-var`, `run ... every` with quit, data files, standard input,
+//! blow-ups.
+
+use crate::common::Run;
+use std::path::Path;
+
+/// A small two-phase box: 10 × 10 particles, a square of type 2 inside.
+const BOX: &str = "units si
+dimension 2
+atom_style meso/multiphase
+boundary p p p
+variable dx equal 0.1
+variable h equal 3*${dx}
+region box block 0 1 0 1 -0.01 0.01 units box
+create_box 2 box
+lattice sq ${dx} origin 0.5 0.5 0
+create_atoms 1 box
+region sq block 0.3 0.7 0.3 0.7 INF INF units box
+set region sq type 2
+set group all mass $(v_dx^2)
+set group all meso_rho 1.0
+pair_style hybrid/overlay sph/rhosum/multiphase 1 sph/colorgradient 1 sph/taitwater/multiphase sph/surfacetension
+pair_coeff * * sph/rhosum/multiphase ${h}
+pair_coeff 1 1 sph/colorgradient ${h} 0
+pair_coeff 2 2 sph/colorgradient ${h} 0
+pair_coeff 1 2 sph/colorgradient ${h} 1.0
+pair_coeff * * sph/taitwater/multiphase 1 10 0.05 1 ${h} 0
+pair_coeff * * sph/surfacetension ${h}
+fix integrate all meso
+compute rho all meso_rho/atom
+compute cg all meso_colorgradient/atom
+timestep 1e-3
+";
+
+#[test]
+fn lecture_contact_angle_at_tiny_resolution() {
+    let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/contact_angle");
+    let mut run = Run::new("contact_angle");
+    for f in [
+        "droplet.lmp",
+        "case1.lmp",
+        "case2.lmp",
+        "common.lmp",
+        "settimestep.lmp",
+    ] {
+        let text = std::fs::read_to_string(ex.join(f)).unwrap();
+        run = run.file(f, &text);
+    }
+    let r = run.run(&[]);
+    let _ = r;
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"));
+    let o = cmd
+        .current_dir(&run.dir)
+        .args([
+            "-in",
+            "droplet.lmp",
+            "-var",
+            "icase",
+            "1",
+            "-var",
+            "dname",
+            "out",
+            "-var",
+            "nx",
+            "12",
+            "-log",
+            "none",
+            "--threads",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let out = run.dir.join("out");
+    // 18 x 18 lattice sites, 3 wall rows at the bottom and 3 at the top
+    let first = std::fs::read_to_string(out.join("dump00000000.dat")).unwrap();
+    assert!(first.contains("ITEM: NUMBER OF ATOMS\n324\n"), "{first}");
+    assert!(first.contains("ITEM: ATOMS id type x y z vx vy vz c_rho c_colour\n"));
+    let walls = first
+        .lines()
+        .skip(9)
+        .filter(|l| l.split(' ').nth(1) == Some("3"))
+        .count();
+    assert_eq!(walls, 6 * 18);
+    let rg = std::fs::read_to_string(out.join("rg.dat")).unwrap();
+    let rows: Vec<Vec<f64>> = rg
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(!rows.is_empty());
+    assert!(
+        rows.iter()
+            .all(|r| r.len() == 3 && r.iter().all(|x| x.is_finite())),
+        "{rg}"
+    );
+    assert!(std::fs::read_to_string(out.join("log.lammps"))
+        .unwrap()
+        .contains("Loop time of"));
+    assert!(out.join("droplet.dat").exists());
+}
+
+#[test]
+fn dump_custom_columns_sorted_ids_and_counts() {
+    let s = format!(
+        "{BOX}variable speed atom 2*x
+dump d all custom 5 dump.*.txt id type x y vx c_rho v_speed
+dump_modify d first yes sort id pad 4
+dump x all xyz 10 all.xyz
+dump_modify x element Gas Drop
+run 10
+"
+    );
+    let r = Run::new("dumps").script(&s).run(&[]);
+    r.ok();
+    for step in ["0000", "0005", "0010"] {
+        let t = r.read(&format!("dump.{step}.txt"));
+        let lines: Vec<&str> = t.lines().collect();
+        assert_eq!(lines[0], "ITEM: TIMESTEP");
+        assert_eq!(
+            lines[1].parse::<u64>().unwrap(),
+            step.parse::<u64>().unwrap()
+        );
+        assert_eq!(lines[3], "100");
+        assert_eq!(lines[4], "ITEM: BOX BOUNDS pp pp pp");
+        assert_eq!(lines[8], "ITEM: ATOMS id type x y vx c_rho v_speed");
+        let ids: Vec<u64> = lines[9..]
+            .iter()
+            .map(|l| l.split(' ').next().unwrap().parse().unwrap())
+            .collect();
+        assert_eq!(ids, (1..=100).collect::<Vec<_>>());
+        for l in &lines[9..] {
+            let f: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
+            assert_eq!(f.len(), 7);
+            assert!((f[6] - 2.0 * f[2]).abs() < 1e-4 * (1.0 + f[6].abs()), "{l}");
+        }
+    }
+    let xyz = r.read("all.xyz");
+    let frames: Vec<&str> = xyz
+        .lines()
+        .filter(|l| l.starts_with("Atoms. Timestep:"))
+        .collect();
+    assert_eq!(frames, ["Atoms. Timestep: 0", "Atoms. Timestep: 10"]);
+    assert!(xyz.lines().any(|l| l.starts_with("Drop ")));
+}
+
+#[test]
+fn thermo_lines_as_lammps_prints_them() {
+    let s = format!(
+        "{BOX}variable time equal step*dt
+compute ke all ke
+compute red all reduce max c_rho
+thermo_style custom step atoms v_time c_ke c_red
+thermo 4
+run 8
+"
+    );
+    let r = Run::new("thermo").script(&s).run(&[]);
+    r.ok();
+    let lines: Vec<&str> = r.stdout.lines().collect();
+    let h = lines
+        .iter()
+        .position(|l| *l == "Step Atoms v_time c_ke c_red ")
+        .expect(&r.stdout);
+    let rows = &lines[h + 1..h + 4];
+    assert!(
+        rows[0].starts_with("       0      100            0 "),
+        "{:?}",
+        rows
+    );
+    assert!(
+        rows[1].starts_with("       4      100        0.004 "),
+        "{:?}",
+        rows
+    );
+    assert!(
+        rows[2].starts_with("       8      100        0.008 "),
+        "{:?}",
+        rows
+    );
+    assert!(
+        lines[h + 4].starts_with("Loop time of "),
+        "{}",
+        lines[h + 4]
+    );
+    assert!(r.stdout.contains("particle-steps/s"));
+}
+
+#[test]
+fn var_flags_override_index_variables() {
+    let s = "variable nx index 5
+variable list index a b c
+print \"nx=${nx} first=${list}\"
+next list
+print \"second=${list}\"
+";
+    let r = Run::new("vars")
+        .script(s)
+        .run(&["-var", "nx", "7", "-var", "list", "x", "y"]);
+    r.ok();
+    assert!(r.stdout.contains("nx=7 first=x"), "{}", r.stdout);
+    assert!(r.stdout.contains("second=y"), "{}", r.stdout);
+    // long forms work too
+    let r = Run::new("vars_long").script(s).run(&["--var", "nx", "9"]);
+    r.ok();
+    assert!(r.stdout.contains("nx=9 first=a"), "{}", r.stdout);
+}
+
+#[test]
+fn run_every_quit_stops_cleanly() {
+    let s = format!(
+        "{BOX}thermo 5
+run 100 every 10 \"print 'at step $(step)'\" \"if $(step)>=30 then 'quit 3'\"
+print \"never here\"
+"
+    );
+    let r = Run::new("every").script(&s).run(&[]);
+    assert_eq!(r.code, 3, "{}\n{}", r.stdout, r.stderr);
+    assert!(r.stdout.contains("at step 10") && r.stdout.contains("at step 30"));
+    assert!(!r.stdout.contains("at step 40"));
+    assert!(!r.stdout.contains("never here"));
+}
+
+#[test]
+fn write_data_reads_back_exactly() {
+    let s = format!(
+        "{BOX}velocity all set 0.5 NULL 0 units box
+run 3
+write_data a.data
+clear
+units si
+dimension 2
+atom_style meso/multiphase
+boundary p p p
+read_data a.data
+write_data b.data
+"
+    );
+    let r = Run::new("data").script(&s).run(&[]);
+    r.ok();
+    let a = r.read("a.data");
+    let b = r.read("b.data");
+    assert!(a.contains("Atoms # meso/multiphase"));
+    // same but for the step in the first line
+    assert_eq!(
+        a.lines().skip(1).collect::<Vec<_>>(),
+        b.lines().skip(1).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn script_from_standard_input() {
+    let r = Run::new("stdin")
+        .script("variable a equal 2+3\nprint \"a=${a}\"\n")
+        .run(&["<"]);
+    r.ok();
+    assert!(r.stdout.contains("a=5"));
+}
+
+#[test]
+fn blow_up_writes_the_last_good_state() {
+    // no walls and fixed faces: particles leave the box in the first step (the engine
+    // stops at the first particle outside a fixed face)
+    let s = format!(
+        "{}timestep 0.1\nlog run.log\nrun 200\n",
+        BOX.replace("boundary p p p", "boundary f f p")
+    );
+    let r = Run::new("blowup").script(&s).run(&[]);
+    assert_eq!(r.code, 1, "{}\n{}", r.stdout, r.stderr);
+    assert!(r.stderr.contains("blow-up at step"), "{}", r.stderr);
+    assert!(r.stderr.contains("meniscus.last_good.data"), "{}", r.stderr);
+    let t = r.read("meniscus.last_good.data");
+    assert!(t.contains("100 atoms"));
+}
+
+#[test]
+fn list_commands_help_and_version() {
+    for flag in ["--help", "--version", "--list-commands"] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+            .arg(flag)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{flag}");
+    }
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .arg("--bogus")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+}
