@@ -92,7 +92,10 @@ impl Domain {
                         x = lo;
                     }
                     p.x[i][a] = x;
-                    p.image[i][a] += k as i32;
+                    // saturating: a runaway particle must not overflow the counter (the
+                    // blow-up check reports it before this matters)
+                    p.image[i][a] = p.image[i][a]
+                        .saturating_add(k.clamp(i32::MIN as f64, i32::MAX as f64) as i32);
                 }
             }
         }

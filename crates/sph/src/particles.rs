@@ -258,6 +258,29 @@ impl Particles {
         }
     }
 
+    /// A copy of the owned particles only (no ghosts).
+    pub fn clone_owned(&self) -> Particles {
+        let n = self.n_local;
+        Particles {
+            x: self.x[..n].to_vec(),
+            v: self.v[..n].to_vec(),
+            vest: self.vest[..n].to_vec(),
+            f: self.f[..n].to_vec(),
+            colour: self.colour[..n].to_vec(),
+            rho: self.rho[..n].to_vec(),
+            drho: self.drho[..n].to_vec(),
+            e: self.e[..n].to_vec(),
+            de: self.de[..n].to_vec(),
+            cv: self.cv[..n].to_vec(),
+            mass: self.mass[..n].to_vec(),
+            kind: self.kind[..n].to_vec(),
+            id: self.id[..n].to_vec(),
+            mask: self.mask[..n].to_vec(),
+            image: self.image[..n].to_vec(),
+            n_local: n,
+        }
+    }
+
     /// Index of the owned particle with id `id` (linear search; for set-up and tests).
     pub fn index_of_id(&self, id: u64) -> Option<usize> {
         self.id[..self.n_local].iter().position(|&t| t == id)

@@ -359,6 +359,8 @@ impl Simulation {
     fn rebuild(&mut self) -> Result<()> {
         let t0 = Instant::now();
         self.particles.clear_ghosts();
+        // a runaway particle is reported before wrapping or binning it
+        self.check_blow_up()?;
         self.domain.wrap(&mut self.particles);
         let rc = self.cutoff();
         let skin = self.skin();
@@ -727,51 +729,50 @@ impl Simulation {
         }
     }
 
-    /// Detects non-finite state (or particles far outside a non-periodic box).
+    /// Detects a non-finite state, or a particle more than two box lengths outside the box
+    /// (a runaway velocity), naming the first such particle.
     fn check_blow_up(&self) -> Result<()> {
         let p = &self.particles;
         let n = p.n_local();
+        let (lo, hi, dim) = (self.domain.lo, self.domain.hi, self.domain.dim);
+        let far = 2.0 * self.domain.length();
         let bad = (0..n).into_par_iter().find_first(|&i| {
-            !(p.x[i].is_finite()
+            let finite = p.x[i].is_finite()
                 && p.v[i].is_finite()
                 && p.rho[i].is_finite()
-                && p.e[i].is_finite())
+                && p.e[i].is_finite();
+            !finite || (0..dim).any(|a| p.x[i][a] < lo[a] - far[a] || p.x[i][a] > hi[a] + far[a])
         });
-        if let Some(i) = bad {
-            return Err(SphError::BlowUp {
-                step: self.step,
-                id: p.id[i],
-                kind: p.kind[i],
-                what: format!(
-                    "has a non-finite state: x = {:?}, v = {:?}, rho = {}, e = {}",
-                    p.x[i].to_array(),
-                    p.v[i].to_array(),
-                    p.rho[i],
-                    p.e[i]
-                ),
-            });
-        }
-        // a particle many box lengths away along a periodic axis means a runaway velocity
-        let len = self.domain.length();
-        for i in 0..n {
-            for a in 0..self.domain.dim {
-                let far = 2.0 * len[a];
-                if p.x[i][a] < self.domain.lo[a] - far || p.x[i][a] > self.domain.hi[a] + far {
-                    return Err(SphError::BlowUp {
-                        step: self.step,
-                        id: p.id[i],
-                        kind: p.kind[i],
-                        what: format!("is far outside the box at {:?}", p.x[i].to_array()),
-                    });
-                }
-            }
-        }
-        Ok(())
+        let Some(i) = bad else { return Ok(()) };
+        let what = if p.x[i].is_finite()
+            && p.v[i].is_finite()
+            && p.rho[i].is_finite()
+            && p.e[i].is_finite()
+        {
+            format!(
+                "is far outside the box at {:?} with velocity {:?}",
+                p.x[i].to_array(),
+                p.v[i].to_array()
+            )
+        } else {
+            format!(
+                "has a non-finite state: x = {:?}, v = {:?}, rho = {}, e = {}",
+                p.x[i].to_array(),
+                p.v[i].to_array(),
+                p.rho[i],
+                p.e[i]
+            )
+        };
+        Err(SphError::BlowUp {
+            step: self.step,
+            id: p.id[i],
+            kind: p.kind[i],
+            what,
+        })
     }
 
     fn snapshot(&mut self) {
-        let mut particles = self.particles.clone();
-        particles.clear_ghosts();
+        let particles = self.particles.clone_owned();
         self.last_good = Some(Snapshot {
             step: self.step,
             time: self.time,
