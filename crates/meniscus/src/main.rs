@@ -8,6 +8,10 @@
 //! Exit status: 0 on success, 1 on any script or engine error, the status of `quit N`
 //! otherwise.
 
+// `!(x > 0.0)` is meant: it also rejects NaN. Index loops over several parallel arrays
+// read better than zipped iterators here.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::needless_range_loop)]
+
 mod cli;
 mod commands;
 mod host;
@@ -23,10 +27,7 @@ fn main() {
             "error: internal error in meniscus (please report it): {info}"
         );
     }));
-    let code = match std::panic::catch_unwind(real_main) {
-        Ok(c) => c,
-        Err(_) => 1,
-    };
+    let code = std::panic::catch_unwind(real_main).unwrap_or(1);
     std::process::exit(code);
 }
 

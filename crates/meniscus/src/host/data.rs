@@ -185,7 +185,7 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
             .map_err(|_| format!("line {}: expected a number, found '{s}'", ln + 1))
     };
     let mut section: Option<String> = None;
-    while let Some((ln, raw)) = lines.next() {
+    for (ln, raw) in lines.by_ref() {
         let line = raw.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
             continue;

@@ -469,7 +469,7 @@ pub fn due(d: &Dump, step: u64, setup: bool) -> bool {
     if d.last == Some(step) {
         return false;
     }
-    step % d.every == 0 || (setup && d.first)
+    step.is_multiple_of(d.every) || (setup && d.first)
 }
 
 /// Writes one frame of dump `d`.

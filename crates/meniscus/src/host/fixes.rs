@@ -485,12 +485,14 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
                         }
                         false
                     }
-                    o => return Err(cmd.error_at(
-                        k,
-                        format!(
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!(
                             "fix ave/spatial: units must be box, lattice or reduced, found '{o}'"
                         ),
-                    )),
+                        ))
+                    }
                 }
             }
             "region" if style == "ave/spatial" => region = Some(st.region(cmd, k, &v)?),
@@ -568,7 +570,7 @@ fn host_fix(st: &State, cmd: &Command, style: &str) -> Result<HostKind> {
 
 /// Whether step `s` is one of the `repeat` samples ending at a multiple of `freq`.
 fn sample_step(s: u64, every: u64, repeat: u64, freq: u64) -> bool {
-    if s % every != 0 {
+    if !s.is_multiple_of(every) {
         return false;
     }
     let next = s.div_ceil(freq) * freq;
@@ -598,7 +600,7 @@ pub fn end_of_step(
                 file,
                 screen,
             } => {
-                if step % *every != 0 {
+                if !step.is_multiple_of(*every) {
                     continue;
                 }
                 let line = interp.substitute(text, &mut ctx).map_err(at)?;
@@ -629,7 +631,7 @@ pub fn end_of_step(
                     sum[k] += ctx.thermo_value(interp, v).map_err(at)?;
                 }
                 *n += 1;
-                if step % *freq == 0 {
+                if step.is_multiple_of(*freq) {
                     let avg: Vec<f64> = sum.iter().map(|s| s / *n as f64).collect();
                     *windows += 1;
                     for (t, a) in total.iter_mut().zip(&avg) {
@@ -655,7 +657,7 @@ pub fn end_of_step(
                     continue;
                 }
                 spatial_sample(sp, f.group, &mut ctx, interp).map_err(at)?;
-                if step % sp.freq == 0 {
+                if step.is_multiple_of(sp.freq) {
                     spatial_output(sp, step, &data);
                 }
             }

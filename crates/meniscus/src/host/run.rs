@@ -168,7 +168,7 @@ impl Progress {
         let rate = done as f64 * self.natoms as f64 / el;
         if let Some(b) = &self.bar {
             b.set_position(done);
-            if done % 10 == 0 || done == self.total {
+            if done.is_multiple_of(10) || done == self.total {
                 b.set_message(format!(
                     "step {step}  t = {}  {:.3e} particle-steps/s",
                     meniscus_io::fmt_g(time),
@@ -355,7 +355,7 @@ fn chunk_loop(
             }
         }
         output(st, sim, dumps, hfixes, interp, false)?;
-        if (every > 0 && sim.step % every == 0) || k + 1 == n {
+        if (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n {
             if let Some(b) = &progress.bar {
                 b.suspend(|| thermo_line(st, sim, interp, false))?;
             } else {

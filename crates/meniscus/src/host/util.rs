@@ -30,15 +30,7 @@ pub fn type_range(cmd: &Command, i: usize, max: u32) -> Result<(u32, u32)> {
     if lo < 1 || hi > max || lo > hi {
         return Err(cmd.error_at(
             i,
-            format!(
-                "{}: type {} is out of range 1..{max}",
-                cmd.name(),
-                if lo < 1 || lo > max {
-                    t.to_string()
-                } else {
-                    t.to_string()
-                }
-            ),
+            format!("{}: type {t} is out of range 1..{max}", cmd.name()),
         ));
     }
     Ok((lo, hi))
