@@ -42,13 +42,25 @@ impl CellGrid {
                 hi[a] = hi[a].max(x[a]);
             }
         }
+        // Cells of edge ≥ range, but never many more cells than particles: a tiny range in a
+        // large box (or a sparse set-up) must not allocate a huge grid.
+        let max_cells = (8 * p.n_total()).max(64) as f64;
+        let mut edge = range.max(f64::MIN_POSITIVE);
+        let ext: Vec<f64> = (0..domain.dim).map(|a| (hi[a] - lo[a]).max(edge)).collect();
+        let count = |e: f64| {
+            ext.iter()
+                .map(|x| (x / e).floor().max(1.0))
+                .product::<f64>()
+        };
+        while count(edge) > max_cells {
+            edge *= 1.5;
+        }
         let mut dims = [1usize; 3];
         let mut inv = DVec3::ZERO;
         for a in 0..domain.dim {
-            let ext = (hi[a] - lo[a]).max(range);
-            let n = ((ext / range).floor() as usize).clamp(1, 1 << 20);
+            let n = ((ext[a] / edge).floor() as usize).max(1);
             dims[a] = n;
-            inv[a] = n as f64 / ext;
+            inv[a] = n as f64 / ext[a];
         }
         let ncell = dims[0] * dims[1] * dims[2];
         let mut grid = CellGrid {
@@ -128,9 +140,19 @@ impl NeighborList {
     /// deterministic and independent of the thread count.
     pub fn build(domain: &Domain, p: &Particles, cutoff: f64, skin: f64) -> Self {
         let range = cutoff + skin;
+        let n = p.n_local();
+        if range <= 0.0 {
+            // no interactions: every row is empty
+            return Self {
+                offsets: vec![0; n + 1],
+                neighbors: Vec::new(),
+                x_built: p.x[..n].to_vec(),
+                range,
+                skin,
+            };
+        }
         let grid = CellGrid::build(domain, p, range);
         let r2 = range * range;
-        let n = p.n_local();
         let dim = domain.dim;
         let x = &p.x;
         let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n)

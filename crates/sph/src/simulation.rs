@@ -380,7 +380,8 @@ impl Simulation {
                 ),
             });
         }
-        let sort = self.neighbor.sort_every > 0
+        let sort = rc > 0.0
+            && self.neighbor.sort_every > 0
             && self
                 .rebuilds
                 .is_multiple_of(self.neighbor.sort_every as u64);
