@@ -137,7 +137,7 @@ fn dt_reset_limits_the_displacement() {
     sim.particles.v[0] = DVec3::ZERO;
     sim.run(1, &mut NoHooks).unwrap();
     assert_eq!(
-        sim.dt, 0.005,
-        "no motion: dt unchanged (the limit is infinite)"
+        sim.dt, 1.0,
+        "no motion: the displacement limit is infinite, so dt = dtmax (as LAMMPS)"
     );
 }
