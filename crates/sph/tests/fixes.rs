@@ -48,11 +48,9 @@ fn gravity_free_fall_is_exact() {
     assert!((p.v[0].y + 9.81 * t).abs() < 1e-12);
     assert!((p.x[0].y + 0.5 * 9.81 * t * t).abs() < 1e-11);
     assert_eq!(p.v[0].x, 0.0);
-    // ṽ = v(t) + dt f/m, the extrapolated velocity of the last step
-    assert!(
-        (p.vest[0].y - (p.v[0].y - 9.81 * 0.01)).abs() < 1e-12
-            || (p.vest[0].y + 9.81 * (t)).abs() < 1e-9
-    );
+    // ṽ = v(t) + dt·f/m extrapolates over the last step; under a constant force it equals
+    // the velocity at its end
+    assert!((p.vest[0].y - p.v[0].y).abs() < 1e-12);
 }
 
 /// setforce with NULL components keeps those; enforce2d zeroes z of v and f.
