@@ -340,6 +340,7 @@ fn chunk_loop(
     let start = Instant::now();
     let every = st.thermo.every;
     let mut last_thermo = sim.step;
+    let mut out_time = 0.0;
     for k in 0..n {
         {
             let mut hooks = StepHooks {
@@ -354,6 +355,7 @@ fn chunk_loop(
                 return Err(fail(sim, st, hooks.interp, cmd, e));
             }
         }
+        let t_out = Instant::now();
         output(st, sim, dumps, hfixes, interp, false)?;
         if (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n {
             if let Some(b) = &progress.bar {
@@ -363,6 +365,7 @@ fn chunk_loop(
             }
             last_thermo = sim.step;
         }
+        out_time += t_out.elapsed().as_secs_f64();
         progress.tick(k + 1, sim.step, sim.time);
     }
     let _ = last_thermo;
@@ -389,7 +392,7 @@ fn chunk_loop(
             ("Prepare", t.prepare - timings0.prepare),
             ("Force", t.force - timings0.force),
             ("Integrate", t.integrate - timings0.integrate),
-            ("Output", t.output - timings0.output),
+            ("Output", out_time + t.output - timings0.output),
         ];
         let out = interp.output();
         out.message("");
