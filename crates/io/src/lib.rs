@@ -9,11 +9,13 @@
 //! | [`xyz`] | LAMMPS `dump xyz` | |
 //! | [`image`] | particles as discs (2-D, or 3-D orthographic as LAMMPS `view`), PNG / PPM | |
 //! | [`gif_anim`] | animated GIF from RGB frames | |
+//! | [`animate`] | GIF of a run from its dump files or PNG frames | PNG frames |
 //! | [`vtu`] | ParaView `.vtu` (raw appended binary) + `.pvd` series | |
 //! | [`plot`] | PNG line plots of time series | [`columns`] (`fix print`, `fix ave/time` files) |
 //! | [`format`](mod@format) | C `%g` / `%e` number formatting | |
 #![warn(missing_docs)]
 
+pub mod animate;
 pub mod columns;
 pub mod dump_custom;
 pub mod dump_read;
@@ -27,6 +29,7 @@ pub mod series;
 pub mod vtu;
 pub mod xyz;
 
+pub use animate::{animate_dumps, animate_pngs, read_png, AnimateOptions, Colouring};
 pub use columns::{read_columns, ColumnTable};
 pub use dump_custom::{format_dump_custom, BoxFormat, DumpCustomOptions, DumpCustomWriter};
 pub use dump_read::{parse_dump, read_dump, DumpFrame, DumpReader, OwnedColumn};
