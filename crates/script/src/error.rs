@@ -72,9 +72,9 @@ impl ScriptError {
         self
     }
 
-    /// `unknown command: NAME` (for a word that is no LAMMPS command at all).
+    /// `unknown command 'NAME'` (for a word that is no LAMMPS command at all).
     pub fn unknown_command(name: &str) -> Self {
-        ScriptError::new(format!("unknown command: {name}"))
+        ScriptError::new(format!("unknown command '{name}'"))
     }
 
     /// `valid LAMMPS command we do not support: NAME` (for real LAMMPS commands or styles

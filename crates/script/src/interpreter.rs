@@ -118,7 +118,7 @@ impl Command {
         })
     }
 
-    /// `unknown command: NAME` at the command name.
+    /// `unknown command 'NAME'` at the command name.
     pub fn unknown(&self) -> ScriptError {
         ScriptError::unknown_command(self.name()).or_at(self.loc())
     }

@@ -6,7 +6,7 @@ use common::{fail, interp, Mock};
 #[test]
 fn bad_inputs() {
     let cases: &[(&str, &str)] = &[
-        ("pair_stile sph", "1:1: unknown command: pair_stile"),
+        ("pair_stile sph", "1:1: unknown command 'pair_stile'"),
         ("units si\n  fix 1 all print x", "2:19: fix: expected an integer for N, found 'x'"),
         ("print \"${nope}\"", "1:8: substitution of undefined variable 'nope'"),
         ("lattice sq ${nope}", "1:12: substitution of undefined variable 'nope'"),
@@ -50,7 +50,7 @@ fn bad_inputs() {
         ("if", "1:1: if: expected a condition (if COND then CMD ...)"),
         ("if \"2d < 3\" then \"print x\"", "1:8: if: strings can only be compared with == or != (here '2d' and '3'); use $(...) for arithmetic"),
         ("if \"(1 > 0\" then \"print x\"", "1:5: if: unbalanced parentheses: '(' without ')'"),
-        ("if \"1 > 0\" then \"bogus_cmd 1\"", "1:18: unknown command: bogus_cmd"),
+        ("if \"1 > 0\" then \"bogus_cmd 1\"", "1:18: unknown command 'bogus_cmd'"),
         ("echo loud", "1:6: echo: expected none, screen, log or both, found 'loud'"),
         ("quit x", "1:6: quit: expected an integer for exit status, found 'x'"),
         ("quit 1 2", "1:8: quit: expected 0 to 1 arguments, found 2"),

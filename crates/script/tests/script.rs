@@ -73,7 +73,7 @@ fn error_inside_included_file_has_its_location() {
     let f = d.join("bad.lmp");
     std::fs::write(&f, "# comment\nvariable a equal 1\nfoo bar\n").unwrap();
     let e = fail(&format!("include {}", f.display()));
-    assert_eq!(e, "3:1: unknown command: foo");
+    assert_eq!(e, "3:1: unknown command 'foo'");
 }
 
 #[test]

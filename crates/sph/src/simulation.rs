@@ -75,6 +75,8 @@ pub struct View<'a> {
     pub time: f64,
     /// Time step.
     pub dt: f64,
+    /// Named groups (for group-aware script functions).
+    pub groups: &'a Groups,
 }
 
 /// How neighbour lists are kept.
@@ -288,13 +290,15 @@ impl Simulation {
         self.fixes.len() != n
     }
 
-    fn view(&self) -> View<'_> {
+    /// A read-only view of the state, as the hooks get it.
+    pub fn view(&self) -> View<'_> {
         View {
             particles: &self.particles,
             domain: &self.domain,
             step: self.step,
             time: self.time,
             dt: self.dt,
+            groups: &self.groups,
         }
     }
 
@@ -345,11 +349,13 @@ impl Simulation {
                 }
             }
         }
-        if !(self.dt > 0.0 && self.dt.is_finite()) {
+        // dt = 0 is allowed: `timestep 0` + `run 1` evaluates forces without moving anything
+        // (the reference's formula checks do this)
+        if !(self.dt >= 0.0 && self.dt.is_finite()) {
             return Err(SphError::InvalidParameter {
                 name: "timestep",
                 value: self.dt,
-                why: "must be positive",
+                why: "must be zero or positive",
             });
         }
         Ok(())
@@ -410,8 +416,9 @@ impl Simulation {
 
     /// Ghosts and lists are valid for the current positions.
     fn refresh_neighbors(&mut self) -> Result<()> {
-        let shrink = self.domain.boundary.contains(&Boundary::Shrink);
-        if !self.ready || shrink || self.nlist.stale(&self.particles) {
+        // Shrink-wrapped faces are moved at rebuilds only, as in LAMMPS; between rebuilds the
+        // cell grid still covers particles that moved past them.
+        if !self.ready || self.nlist.stale(&self.particles) {
             self.rebuild()?;
             self.ready = true;
         } else {

@@ -262,10 +262,7 @@ impl lmp_script::Host for Meniscus {
                     cmd.loc(),
                     format!("'{name}' is a valid LAMMPS command that meniscus does not support"),
                 )),
-                _ => Err(ScriptError::at(
-                    cmd.loc(),
-                    format!("unknown command '{name}'"),
-                )),
+                _ => Err(cmd.unknown()),
             },
         }
     }

@@ -5,7 +5,6 @@ use super::ctx::{Ctx, Data};
 use super::{dump, fixes, pair, Meniscus, State};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lmp_script::{Command, Interpreter, Location, Result, ScriptError};
-use sph::groups::Groups;
 use sph::{FieldId, Simulation, SphError, View};
 use std::time::Instant;
 
@@ -13,7 +12,6 @@ use std::time::Instant;
 struct StepHooks<'a> {
     interp: &'a mut Interpreter,
     st: &'a State,
-    groups: Groups,
     type_mass: Vec<Option<f64>>,
     per_type_mass: bool,
 }
@@ -37,7 +35,7 @@ impl sph::Hooks for StepHooks<'_> {
             step: view.step,
             time: view.time,
             dt: view.dt,
-            groups: &self.groups,
+            groups: view.groups,
             fixes: &[],
             type_mass: &self.type_mass,
             per_type_mass: self.per_type_mass,
@@ -316,7 +314,6 @@ fn chunk_loop(
         let mut hooks = StepHooks {
             interp,
             st,
-            groups: sim.groups.clone(),
             type_mass: sim.type_mass.clone(),
             per_type_mass: sim.per_type_mass,
         };
@@ -346,7 +343,6 @@ fn chunk_loop(
             let mut hooks = StepHooks {
                 interp,
                 st,
-                groups: sim.groups.clone(),
                 type_mass: sim.type_mass.clone(),
                 per_type_mass: sim.per_type_mass,
             };

@@ -627,8 +627,11 @@ fn create_atoms(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
                 "create_atoms: no lattice is defined (use the lattice command first)",
             )
         })?;
-        let closed = [0, 1, 2].map(|a| dom.boundary[a] != Boundary::Periodic);
-        points = lat.points(dom.lo, dom.hi, dom.dim, closed);
+        // LAMMPS creates lattice points with lo ≤ x < hi on every axis (periodic axes
+        // shave the upper face off; fixed and shrink-wrapped ones do not extend it), so a
+        // point exactly on the upper face is not created: the reference's heatconduction
+        // box 0..1 with spacing 0.01 holds 100 columns, not 101.
+        points = lat.points(dom.lo, dom.hi, dom.dim, [false; 3]);
         if let Some(r) = &region {
             points.retain(|p| r.contains(*p));
         }
