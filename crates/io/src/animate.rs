@@ -84,8 +84,126 @@ fn positions(f: &DumpFrame, source: &str) -> Result<[Vec<f64>; 3]> {
     Ok(out)
 }
 
+/// Dimension (given, or 2 when every z of `f` is equal) and the image options with a view of
+/// the whole box and discs as wide as the mean spacing (unless `keep_view`).
+fn frame_setup(f: &DumpFrame, opts: &AnimateOptions) -> (u8, ImageOptions) {
+    let dim = opts.dimension.unwrap_or_else(|| {
+        let z = f.column_f64("z").unwrap_or_default();
+        if z.windows(2).all(|w| w[0] == w[1]) {
+            2
+        } else {
+            3
+        }
+    });
+    let mut image = opts.image.clone();
+    if !opts.keep_view {
+        image.view = View::lammps_default(dim);
+        // LAMMPS's zoom 1 fits the box's bounding sphere; a flat box then fills half the
+        // picture, so zoom in to about 90 % of its width
+        image.view.zoom = if dim == 2 { 1.8 } else { 1.2 };
+        let vol: f64 = (0..dim as usize)
+            .map(|a| f.meta.hi[a] - f.meta.lo[a])
+            .product();
+        image.diameter = (vol / f.len().max(1) as f64).powf(1.0 / dim as f64);
+    }
+    (dim, image)
+}
+
+/// The colour range of `name` over `frames` (finite values only).
+fn field_range<'a>(
+    frames: impl Iterator<Item = (&'a DumpFrame, &'a str)>,
+    name: &str,
+) -> Result<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (f, src) in frames {
+        let v = f.column_f64(name).ok_or_else(|| {
+            IoError::invalid(
+                "render",
+                format!("{src}: no column '{name}' at step {}", f.meta.step),
+            )
+        })?;
+        for x in v.into_iter().filter(|x| x.is_finite()) {
+            lo = lo.min(x);
+            hi = hi.max(x);
+        }
+    }
+    Ok((lo, hi))
+}
+
+/// Draws one dump frame.
+fn draw<'r>(
+    renderer: &'r mut Renderer,
+    f: &DumpFrame,
+    source: &str,
+    dim: u8,
+    range: Option<(f64, f64)>,
+    colouring: &Colouring,
+    image: &ImageOptions,
+) -> Result<&'r RgbImage> {
+    let mut meta = f.meta;
+    meta.dimension = dim;
+    let [x, y, z] = positions(f, source)?;
+    let types: Vec<i64>;
+    let values: Vec<f64>;
+    let color = match colouring {
+        Colouring::Type => {
+            types = match f.column("type") {
+                Some(c) => c.to_f64().into_iter().map(|t| t as i64).collect(),
+                None => vec![1; f.len()],
+            };
+            ColorBy::Type(&types)
+        }
+        Colouring::Field { name, map } => {
+            values = f.column_f64(name).ok_or_else(|| {
+                IoError::invalid(
+                    "render",
+                    format!("{source}: no column '{name}' at step {}", f.meta.step),
+                )
+            })?;
+            ColorBy::Field {
+                values: &values,
+                label: name,
+                range,
+                map: *map,
+            }
+        }
+    };
+    renderer.render(
+        &meta,
+        &x,
+        &y,
+        if dim == 2 { &[] } else { &z },
+        &color,
+        image,
+    )
+}
+
+/// Renders one dump frame as a picture (the colour range is that frame's own).
+pub fn render_dump_frame(
+    frame: &DumpFrame,
+    source: &str,
+    opts: &AnimateOptions,
+) -> Result<RgbImage> {
+    let range = match &opts.colouring {
+        Colouring::Type => None,
+        Colouring::Field { name, .. } => Some(field_range(std::iter::once((frame, source)), name)?),
+    };
+    let (dim, image) = frame_setup(frame, opts);
+    let mut renderer = Renderer::new();
+    Ok(draw(
+        &mut renderer,
+        frame,
+        source,
+        dim,
+        range,
+        &opts.colouring,
+        &image,
+    )?
+    .clone())
+}
+
 /// Renders every frame of the dump files `paths` (in file order, then frame order) into the
-/// animated GIF `out`. Returns the number of frames.
+/// animated GIF `out`, with one colour range for the whole run. Returns the number of frames.
 pub fn animate_dumps(
     paths: &[impl AsRef<Path>],
     out: impl AsRef<Path>,
@@ -101,44 +219,14 @@ pub fn animate_dumps(
     if frames.is_empty() {
         return Err(IoError::invalid("render", "no frames in the given files"));
     }
-    // one colour range for the whole run
     let range = match &opts.colouring {
         Colouring::Type => None,
-        Colouring::Field { name, .. } => {
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for (f, src) in &frames {
-                let v = f.column_f64(name).ok_or_else(|| {
-                    IoError::invalid(
-                        "render",
-                        format!("{src}: no column '{name}' at step {}", f.meta.step),
-                    )
-                })?;
-                for x in v.into_iter().filter(|x| x.is_finite()) {
-                    lo = lo.min(x);
-                    hi = hi.max(x);
-                }
-            }
-            Some((lo, hi))
-        }
+        Colouring::Field { name, .. } => Some(field_range(
+            frames.iter().map(|(f, s)| (f, s.as_str())),
+            name,
+        )?),
     };
-    let first = &frames[0].0;
-    let dim = opts.dimension.unwrap_or_else(|| {
-        let z = first.column_f64("z").unwrap_or_default();
-        if z.windows(2).all(|w| w[0] == w[1]) {
-            2
-        } else {
-            3
-        }
-    });
-    let mut image = opts.image.clone();
-    if !opts.keep_view {
-        image.view = View::lammps_default(dim);
-        let len: Vec<f64> = (0..dim as usize)
-            .map(|a| first.meta.hi[a] - first.meta.lo[a])
-            .collect();
-        let vol: f64 = len.iter().product();
-        image.diameter = (vol / first.len().max(1) as f64).powf(1.0 / dim as f64);
-    }
+    let (dim, image) = frame_setup(&frames[0].0, opts);
     let mut gif = GifWriter::create(
         out.as_ref(),
         image.width,
@@ -150,37 +238,7 @@ pub fn animate_dumps(
     )?;
     let mut renderer = Renderer::new();
     for (f, src) in &frames {
-        let mut meta = f.meta;
-        meta.dimension = dim;
-        let [x, y, z] = positions(f, src)?;
-        let types: Vec<i64>;
-        let values: Vec<f64>;
-        let color = match &opts.colouring {
-            Colouring::Type => {
-                types = match f.column("type") {
-                    Some(c) => c.to_f64().into_iter().map(|t| t as i64).collect(),
-                    None => vec![1; f.len()],
-                };
-                ColorBy::Type(&types)
-            }
-            Colouring::Field { name, map } => {
-                values = f.column_f64(name).unwrap_or_default();
-                ColorBy::Field {
-                    values: &values,
-                    label: name,
-                    range,
-                    map: *map,
-                }
-            }
-        };
-        let img = renderer.render(
-            &meta,
-            &x,
-            &y,
-            if dim == 2 { &[] } else { &z },
-            &color,
-            &image,
-        )?;
+        let img = draw(&mut renderer, f, src, dim, range, &opts.colouring, &image)?;
         gif.add_frame(img)?;
     }
     let n = gif.frame_count();

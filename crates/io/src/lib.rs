@@ -29,7 +29,9 @@ pub mod series;
 pub mod vtu;
 pub mod xyz;
 
-pub use animate::{animate_dumps, animate_pngs, read_png, AnimateOptions, Colouring};
+pub use animate::{
+    animate_dumps, animate_pngs, read_png, render_dump_frame, AnimateOptions, Colouring,
+};
 pub use columns::{read_columns, ColumnTable};
 pub use dump_custom::{format_dump_custom, BoxFormat, DumpCustomOptions, DumpCustomWriter};
 pub use dump_read::{parse_dump, read_dump, DumpFrame, DumpReader, OwnedColumn};

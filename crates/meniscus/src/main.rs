@@ -15,6 +15,7 @@
 mod cli;
 mod commands;
 mod host;
+mod tools;
 
 use cli::Cli;
 use lmp_script::{Exit, Interpreter, Output};
@@ -32,6 +33,14 @@ fn main() {
 }
 
 fn real_main() -> i32 {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    if args
+        .get(1)
+        .and_then(|a| a.to_str())
+        .is_some_and(|a| tools::NAMES.contains(&a))
+    {
+        return tools::main(args);
+    }
     let cli = match Cli::parse_args(std::env::args_os()) {
         Ok(c) => c,
         Err(e) => {

@@ -5,3 +5,4 @@ mod commands_doc;
 mod common;
 mod errors;
 mod runs;
+mod tools;

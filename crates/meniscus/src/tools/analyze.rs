@@ -1,0 +1,122 @@
+//! `meniscus analyze contact-angle DUMP...`: the contact angle of a sessile droplet, frame
+//! by frame, with the mean over the last half of the frames.
+
+use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSide, WallSurface};
+use meniscus_io::DumpReader;
+use std::path::PathBuf;
+
+/// Arguments of `meniscus analyze`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    what: What,
+}
+
+#[derive(Debug, clap::Subcommand)]
+enum What {
+    /// Contact angle through the liquid: circle fit to the interface above the wall, and
+    /// 2·atan(2H/W) from cap height and base width as a cross-check.
+    ContactAngle(ContactArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct ContactArgs {
+    /// Dump files with columns id type x y (one or many frames each).
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+    /// Type of the droplet particles.
+    #[arg(long, default_value_t = 2)]
+    droplet_type: i64,
+    /// Type of the wall particles (its highest layer below the droplet is the wall surface).
+    #[arg(long, default_value_t = 3)]
+    wall_type: i64,
+    /// Height of the wall surface instead of detecting it.
+    #[arg(long)]
+    wall_y: Option<f64>,
+    /// Particle spacing (default: from the box and the particle count, √(area/N)).
+    #[arg(long)]
+    spacing: Option<f64>,
+    /// The droplet hangs from a wall above it.
+    #[arg(long)]
+    top: bool,
+}
+
+pub fn run(a: Args) -> Result<(), String> {
+    let What::ContactAngle(c) = a.what;
+    let mut rows: Vec<(u64, f64, f64)> = Vec::new();
+    println!("# step theta_fit_deg theta_cap_deg radius base_width height points");
+    for path in &c.files {
+        let name = path.display().to_string();
+        for f in DumpReader::open(path).map_err(|e| e.to_string())? {
+            let f = f.map_err(|e| e.to_string())?;
+            let col = |n: &str| {
+                f.column_f64(n)
+                    .ok_or_else(|| format!("{name}: step {}: no column '{n}'", f.meta.step))
+            };
+            let (x, y) = (col("x")?, col("y")?);
+            let types: Vec<i64> = col("type")?.into_iter().map(|t| t as i64).collect();
+            let area = (f.meta.hi[0] - f.meta.lo[0]) * (f.meta.hi[1] - f.meta.lo[1]);
+            let dx = c
+                .spacing
+                .unwrap_or_else(|| (area / f.len().max(1) as f64).sqrt());
+            let wall = match c.wall_y {
+                Some(y) => WallSurface::Height(y),
+                None => WallSurface::FromWallParticles,
+            };
+            let mut p = ContactAngleParams::new(c.droplet_type, dx, wall);
+            p.wall_type = Some(c.wall_type);
+            if c.top {
+                p.side = WallSide::Top;
+            }
+            match contact_angle(&x, &y, &types, &p) {
+                Ok(r) => {
+                    println!(
+                        "{} {:.3} {:.3} {:.6} {:.6} {:.6} {}",
+                        f.meta.step,
+                        r.theta_fit_deg,
+                        r.theta_cap_deg,
+                        r.radius,
+                        r.base_width,
+                        r.height,
+                        r.points_used
+                    );
+                    rows.push((f.meta.step, r.theta_fit_deg, r.theta_cap_deg));
+                }
+                Err(e) => println!("# step {}: no angle: {e}", f.meta.step),
+            }
+        }
+    }
+    if rows.is_empty() {
+        return Err("no frame gave an angle".into());
+    }
+    let half = &rows[rows.len() / 2..];
+    let mean = |k: usize| {
+        half.iter()
+            .map(|r| if k == 0 { r.1 } else { r.2 })
+            .sum::<f64>()
+            / half.len() as f64
+    };
+    let sd = |k: usize, m: f64| {
+        let n = half.len() as f64;
+        if n < 2.0 {
+            return 0.0;
+        }
+        (half
+            .iter()
+            .map(|r| (if k == 0 { r.1 } else { r.2 } - m).powi(2))
+            .sum::<f64>()
+            / (n - 1.0))
+            .sqrt()
+    };
+    let (m0, m1) = (mean(0), mean(1));
+    println!(
+        "# mean over the last {} of {} frames: circle fit {:.2}° (sd {:.2}), 2atan(2H/W) {:.2}° (sd {:.2})",
+        half.len(),
+        rows.len(),
+        m0,
+        sd(0, m0),
+        m1,
+        sd(1, m1)
+    );
+    Ok(())
+}

@@ -1,0 +1,172 @@
+//! The subcommands: render, plot, analyze contact-angle, bench.
+
+use crate::common::Run;
+use std::process::Command;
+
+fn meniscus(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).to_string(),
+        String::from_utf8_lossy(&o.stderr).to_string(),
+    )
+}
+
+/// A synthetic sessile droplet of known angle θ on the lecture's lattice (dx = 1/121): a circular cap
+/// of radius R whose centre sits at height −R cos θ below the wall surface, gas around it,
+/// three wall rows below. Written as a dump frame.
+fn droplet_dump(theta_deg: f64, step: u64) -> String {
+    let dx = 1.0 / 121.0;
+    let n = 127;
+    let wall_y = 3.0 * dx;
+    let th = theta_deg.to_radians();
+    let r = 0.25 / th.sin().max(0.5);
+    let (xc, yc) = (0.5 * n as f64 * dx, wall_y - r * th.cos());
+    let mut rows = Vec::new();
+    let mut id = 0;
+    for j in 0..n {
+        for i in 0..n {
+            let (x, y) = ((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+            let t = if y < wall_y {
+                3
+            } else if (x - xc).powi(2) + (y - yc).powi(2) < r * r {
+                2
+            } else {
+                1
+            };
+            id += 1;
+            rows.push(format!("{id} {t} {x} {y} 0"));
+        }
+    }
+    let l = n as f64 * dx;
+    format!(
+        "ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp pp pp\n0 {l}\n0 {l}\n-0.001 0.001\nITEM: ATOMS id type x y z\n{}\n",
+        rows.len(),
+        rows.join("\n")
+    )
+}
+
+/// The analysis recovers a known angle from a dump file. The circle fit itself is tested
+/// to 0.5° on synthetic droplets at this spacing in meniscus-analysis; here the whole path
+/// (dump reading, spacing and wall detection) is checked to 1°.
+#[test]
+fn analyze_contact_angle_of_known_droplets() {
+    let run = Run::new("analyze");
+    let mut text = String::new();
+    for (k, th) in [60.0, 60.0, 120.0, 120.0].iter().enumerate() {
+        text.push_str(&droplet_dump(*th, 100 * k as u64));
+    }
+    std::fs::write(run.dir.join("d.dat"), text).unwrap();
+    let (code, out, err) = meniscus(&run.dir, &["analyze", "contact-angle", "d.dat"]);
+    assert_eq!(code, 0, "{out}{err}");
+    let angles: Vec<f64> = out
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(angles.len(), 4, "{out}");
+    for (a, want) in angles.iter().zip([60.0, 60.0, 120.0, 120.0]) {
+        assert!((a - want).abs() < 1.0, "measured {a}, built {want}: {out}");
+    }
+    assert!(out.contains("# mean over the last 2 of 4 frames"), "{out}");
+    // a file without the needed columns is a clear error
+    std::fs::write(run.dir.join("bad.dat"), "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id x\n1 0.5\n").unwrap();
+    let (code, out, err) = meniscus(&run.dir, &["analyze", "contact-angle", "bad.dat"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(err.contains("no column 'y'"), "{err}");
+}
+
+#[test]
+fn render_gif_picture_and_plot() {
+    let run = Run::new("render");
+    for k in 0..3 {
+        std::fs::write(
+            run.dir.join(format!("dump{k}.dat")),
+            droplet_dump(90.0, 100 * k),
+        )
+        .unwrap();
+    }
+    let (code, out, err) = meniscus(
+        &run.dir,
+        &[
+            "render",
+            "dump0.dat",
+            "dump1.dat",
+            "dump2.dat",
+            "-o",
+            "run.gif",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("run.gif: 3 frames"), "{out}");
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts
+        .read_info(std::fs::File::open(run.dir.join("run.gif")).unwrap())
+        .unwrap();
+    let mut frames = 0;
+    while dec.read_next_frame().unwrap().is_some() {
+        frames += 1;
+    }
+    assert_eq!(frames, 3);
+    // the last frame as a picture, coloured by type: the wall rows (type 3, blue) at the bottom
+    let (code, _, err) = meniscus(
+        &run.dir,
+        &["render", "dump2.dat", "-o", "last.png", "--size", "300"],
+    );
+    assert_eq!(code, 0, "{err}");
+    let img = meniscus_io::read_png(run.dir.join("last.png")).unwrap();
+    assert_eq!((img.width, img.height), (300, 300));
+    let blue = (0..300).any(|x| img.pixel(x, 280) == Some([0, 0, 255]));
+    assert!(blue, "no wall colour near the bottom of the picture");
+    // a column file plotted
+    std::fs::write(
+        run.dir.join("ts.dat"),
+        "# time rg ratio\n0 0.1 1\n0.1 0.12 1.1\n0.2 0.13 1.05\n",
+    )
+    .unwrap();
+    let (code, out, err) = meniscus(
+        &run.dir,
+        &[
+            "plot", "ts.dat", "--x", "time", "--y", "rg,3", "-o", "ts.png",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("2 of 3 rows"), "{out}");
+    assert!(meniscus_io::read_png(run.dir.join("ts.png")).is_ok());
+    let (code, _, err) = meniscus(&run.dir, &["plot", "ts.dat", "--y", "nope", "-o", "x.png"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("no column 'nope'"), "{err}");
+    let (code, _, err) = meniscus(&run.dir, &["render", "dump0.dat", "-o", "x.jpg"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("must end in .gif, .png or .ppm"), "{err}");
+}
+
+#[test]
+fn bench_prints_throughput_and_split() {
+    let run = Run::new("bench");
+    let (code, out, err) = meniscus(
+        &run.dir,
+        &[
+            "bench",
+            "contact-angle",
+            "--nx",
+            "20",
+            "--steps",
+            "5",
+            "--threads",
+            "1",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("particle-steps/s"), "{out}");
+    assert!(out.contains("676 particles"), "{out}");
+    assert!(out.contains("time split"), "{out}");
+    let (code, _, err) = meniscus(&run.dir, &["bench", "nope"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("unknown case 'nope'"), "{err}");
+}
