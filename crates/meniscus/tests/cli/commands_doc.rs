@@ -1,7 +1,6 @@
 //! docs/commands.md must be exactly what `meniscus --list-commands` prints (one list in
-//! the code is the source of both). README.md may carry the table between the markers
-//! `<!-- commands:start -->` and `<!-- commands:end -->`; if it has the markers, the table
-//! there must be current too.
+//! the code is the source of both), and README.md carries the same table between the
+//! markers `<!-- commands:start -->` and `<!-- commands:end -->`.
 
 use std::path::Path;
 use std::process::Command;
@@ -36,17 +35,13 @@ fn docs_commands_md_is_current() {
 }
 
 #[test]
-fn readme_table_if_present_is_current() {
-    let Ok(readme) = std::fs::read_to_string(repo().join("README.md")) else {
-        eprintln!("note: no README.md yet; the table lives in docs/commands.md");
-        return;
-    };
+fn readme_table_is_current() {
+    let readme = std::fs::read_to_string(repo().join("README.md")).expect("README.md");
     let (Some(a), Some(b)) = (
         readme.find("<!-- commands:start -->"),
         readme.find("<!-- commands:end -->"),
     ) else {
-        eprintln!("note: README.md has no <!-- commands:start --> / <!-- commands:end --> markers; the table is checked in docs/commands.md only");
-        return;
+        panic!("README.md lacks the <!-- commands:start --> / <!-- commands:end --> markers around the command table");
     };
     let inside = readme[a + "<!-- commands:start -->".len()..b].trim();
     let want = generated();
