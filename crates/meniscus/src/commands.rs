@@ -83,7 +83,7 @@ pub const COMMANDS: &[Entry] = &[
     e("fix", Yes, "meso meso/stationary setforce addforce gravity enforce2d setmeso setmesode dt/reset print ave/time ave/spatial"),
     e("unfix", Yes, ""),
     e("fix_modify", No, ""),
-    e("compute", Yes, "meso_rho/atom meso_e/atom meso_t/atom meso_de/atom meso_colorgradient/atom ke/atom gyration reduce com ke temp"),
+    e("compute", Yes, "meso_rho/atom meso_e/atom meso_t/atom meso_de/atom meso_colorgradient/atom ke/atom gyration reduce com ke temp, contact/angle DROPLET WALL [top] (meniscus: contact angle of a 2-D droplet)"),
     e("uncompute", Yes, ""),
     e("compute_modify", No, ""),
     // output

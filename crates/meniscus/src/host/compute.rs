@@ -33,6 +33,17 @@ pub enum Kind {
     Ke,
     /// `temp`: scalar.
     Temp,
+    /// `contact/angle DROPLET_TYPE WALL_TYPE [top]` (meniscus): the contact angle of a 2-D
+    /// sessile droplet (circle fit, degrees) as the scalar; the vector is θ_fit, θ_cap
+    /// (2·atan(2H/W)), fitted radius, base width W, cap height H.
+    ContactAngle {
+        /// Droplet type.
+        droplet: i64,
+        /// Wall type.
+        wall: i64,
+        /// Droplet hanging from a wall above.
+        top: bool,
+    },
 }
 
 /// One compute.
@@ -58,7 +69,7 @@ impl Compute {
     /// Whether `c_ID` (no index) is a scalar.
     pub fn has_scalar(&self) -> bool {
         match &self.kind {
-            Kind::Gyration | Kind::Ke | Kind::Temp => true,
+            Kind::Gyration | Kind::Ke | Kind::Temp | Kind::ContactAngle { .. } => true,
             Kind::Reduce { inputs, .. } => inputs.len() == 1,
             _ => false,
         }
@@ -68,6 +79,7 @@ impl Compute {
     pub fn vector_len(&self) -> usize {
         match &self.kind {
             Kind::Gyration => 6,
+            Kind::ContactAngle { .. } => 5,
             Kind::Com => 3,
             Kind::Reduce { inputs, .. } if inputs.len() > 1 => inputs.len(),
             _ => 0,
@@ -136,6 +148,35 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         "com" => no_args(Kind::Com)?,
         "ke" => no_args(Kind::Ke)?,
         "temp" => no_args(Kind::Temp)?,
+        "contact/angle" => {
+            if m.st.dim != 2 {
+                return Err(cmd.error_at(2, "compute contact/angle: measures 2-D droplets only"));
+            }
+            if !(2..=3).contains(&a.len()) || (a.len() == 3 && a[2].text != "top") {
+                return Err(cmd.error_at(
+                    2,
+                    "compute contact/angle: takes DROPLET_TYPE WALL_TYPE [top]",
+                ));
+            }
+            let t = |k: usize, what: &str| -> Result<i64> {
+                let v = cmd.i64_arg(k, what)?;
+                if v < 1 || v as u32 > sim.ntypes {
+                    return Err(cmd.error_at(
+                        k,
+                        format!(
+                            "compute contact/angle: {what} {v} is outside 1..={}",
+                            sim.ntypes
+                        ),
+                    ));
+                }
+                Ok(v)
+            };
+            Kind::ContactAngle {
+                droplet: t(3, "droplet type")?,
+                wall: t(4, "wall type")?,
+                top: a.len() == 3,
+            }
+        }
         "reduce" => {
             let mode = cmd.arg(3, "mode (sum min max ave)")?.text.clone();
             if !matches!(mode.as_str(), "sum" | "min" | "max" | "ave") {

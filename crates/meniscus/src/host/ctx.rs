@@ -291,6 +291,34 @@ impl<'a> Ctx<'a> {
                 v.extend(t.iter().map(|x| (x / m).sqrt()));
                 Ok(v)
             }
+            CKind::ContactAngle { droplet, wall, top } => {
+                use meniscus_analysis::contact_angle::{
+                    contact_angle, ContactAngleParams, WallSide, WallSurface,
+                };
+                let x: Vec<f64> = sel.iter().map(|&i| d.p.x[i].x).collect();
+                let y: Vec<f64> = sel.iter().map(|&i| d.p.x[i].y).collect();
+                let types: Vec<i64> = sel.iter().map(|&i| d.p.kind[i] as i64).collect();
+                let len = d.domain.length();
+                // the mean particle spacing of the box (lattice runs: dx)
+                let dx = (len.x * len.y / n.max(1) as f64).sqrt();
+                let mut prm = ContactAngleParams::new(*droplet, dx, WallSurface::FromWallParticles);
+                prm.wall_type = Some(*wall);
+                if *top {
+                    prm.side = WallSide::Top;
+                }
+                match contact_angle(&x, &y, &types, &prm) {
+                    Ok(r) => Ok(vec![
+                        r.theta_fit_deg,
+                        r.theta_fit_deg,
+                        r.theta_cap_deg,
+                        r.radius,
+                        r.base_width,
+                        r.height,
+                    ]),
+                    // no droplet shape to measure (e.g. before it formed): NaN, as LAMMPS does for undefined values
+                    Err(_) => Ok(vec![f64::NAN; 6]),
+                }
+            }
             CKind::Reduce { mode, inputs } => {
                 let mut out = Vec::with_capacity(inputs.len());
                 for inp in inputs {

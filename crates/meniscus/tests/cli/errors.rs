@@ -5,6 +5,8 @@ use crate::common::Run;
 
 /// (name, script, first line of the error)
 const CASES: &[(&str, &str, &str)] = &[
+    ("contact_angle_arguments", "units si\ndimension 2\natom_style meso/multiphase\nboundary p p p\nregion box block 0 1 0 1 -0.01 0.01 units box\ncreate_box 2 box\nlattice sq 0.1\ncreate_atoms 1 box\ncompute a all contact/angle 2\n", "in.lmp:9:15: error: compute contact/angle: takes DROPLET_TYPE WALL_TYPE [top]"),
+    ("contact_angle_type_range", "units si\ndimension 2\natom_style meso/multiphase\nboundary p p p\nregion box block 0 1 0 1 -0.01 0.01 units box\ncreate_box 2 box\nlattice sq 0.1\ncreate_atoms 1 box\ncompute a all contact/angle 2 5\n", "in.lmp:9:31: error: compute contact/angle: wall type 5 is outside 1..=2"),
     ("unknown_command", "units si\ndimension 2\natom_style meso/multiphase\nboundary p p p\nregion box block 0 1 0 1 -0.01 0.01 units box\ncreate_box 2 box\nlattice sq 0.1\ncreate_atoms 1 box\nfoo 1 2\n", "in.lmp:9:1: error: unknown command 'foo'"),
     ("unsupported_command", "units si\ndimension 2\natom_style meso/multiphase\nboundary p p p\nregion box block 0 1 0 1 -0.01 0.01 units box\ncreate_box 2 box\nlattice sq 0.1\ncreate_atoms 1 box\nminimize 0 0 10 10\n", "in.lmp:9:1: error: 'minimize' is a valid LAMMPS command that meniscus does not support"),
     ("wrong_argument_count", "dimension 2 3\n", "in.lmp:1:13: error: dimension: expected 1 argument, found 2"),

@@ -4,6 +4,5 @@
 mod commands_doc;
 mod common;
 mod errors;
-mod examples;
 mod runs;
 mod tools;

@@ -43,6 +43,7 @@ fn lecture_contact_angle_at_tiny_resolution() {
         "case2.lmp",
         "common.lmp",
         "settimestep.lmp",
+        "2d-image.lmp",
     ] {
         let text = std::fs::read_to_string(ex.join(f)).unwrap();
         run = run.file(f, &text);

@@ -170,3 +170,61 @@ fn bench_prints_throughput_and_split() {
     assert_eq!(code, 1);
     assert!(err.contains("unknown case 'nope'"), "{err}");
 }
+
+/// `dump image` from a script: a known two-particle scene (type 1 red at the left, type 2
+/// green at the right of a 2-D box, white background), PNG or PPM by the file name's ending;
+/// the pixel colours are where the particles are.
+#[test]
+fn dump_image_two_particle_scene() {
+    let script = "\
+units si
+dimension 2
+atom_style meso/multiphase
+boundary p p p
+region box block 0 1 0 1 -0.01 0.01 units box
+create_box 2 box
+create_atoms 1 single 0.25 0.5 0 units box
+create_atoms 2 single 0.75 0.5 0 units box
+set group all mass 1.0
+set group all meso_rho 1.0
+pair_style sph/rhosum/multiphase 1
+pair_coeff * * 0.1
+fix integrate all meso
+timestep 0
+dump pic all image 1 pic.*.png type type adiam 0.2 view 0 0 zoom 1.8 box no 0.01 size 200 200
+dump_modify pic backcolor white
+dump ppm all image 1 pic.*.ppm type type adiam 0.2 view 0 0 zoom 1.8 box no 0.01 size 200 200
+dump_modify ppm backcolor white
+run 0
+";
+    let run = Run::new("dump_image").script(script);
+    let out = run.run(&[]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    let img = meniscus_io::read_png(run.dir.join("pic.0.png")).unwrap();
+    assert_eq!((img.width, img.height), (200, 200));
+    // box width 1 fills 1.8/2 of... the centre of each disc: left half red, right half green
+    let find = |c: [u8; 3]| {
+        (0..200)
+            .flat_map(|y| (0..200).map(move |x| (x, y)))
+            .filter(|&(x, y)| img.pixel(x, y) == Some(c))
+            .collect::<Vec<_>>()
+    };
+    let red = find([255, 0, 0]);
+    let green = find([0, 128, 0]);
+    assert!(!red.is_empty() && !green.is_empty(), "both discs drawn");
+    let mean_x = |v: &[(usize, usize)]| v.iter().map(|p| p.0 as f64).sum::<f64>() / v.len() as f64;
+    let mean_y = |v: &[(usize, usize)]| v.iter().map(|p| p.1 as f64).sum::<f64>() / v.len() as f64;
+    assert!(
+        mean_x(&red) < 90.0 && mean_x(&green) > 110.0,
+        "red left, green right"
+    );
+    assert!(
+        (mean_y(&red) - 100.0).abs() < 3.0 && (mean_y(&green) - 100.0).abs() < 3.0,
+        "both at mid height"
+    );
+    assert_eq!(img.pixel(100, 5), Some([255, 255, 255]), "background");
+    // the PPM is a binary P6 file of the same picture
+    let ppm = std::fs::read(run.dir.join("pic.0.ppm")).unwrap();
+    assert!(ppm.starts_with(b"P6\n200 200\n255\n"), "{:?}", &ppm[..16]);
+    assert_eq!(ppm.len(), 15 + 200 * 200 * 3);
+}
