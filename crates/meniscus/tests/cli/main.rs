@@ -4,5 +4,6 @@
 mod commands_doc;
 mod common;
 mod errors;
+mod examples;
 mod runs;
 mod tools;
