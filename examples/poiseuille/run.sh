@@ -8,17 +8,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 ny=${ny:-30}
 nx=${nx:-5}
 dname=${dname:-data-ny${ny}}
-if [ -z "${lmp:-}" ]; then
-    lmp=$here/../../target/release/meniscus
-    # build the program on first use (a fresh clone has none)
-    if [ ! -x "$lmp" ] || [ -n "$(find "$here/../../crates" -newer "$lmp" -name '*.rs' -print -quit 2>/dev/null)" ]; then
-        (cd "$here/../.." && cargo build --release -p meniscus --quiet)
-    fi
-fi
-if [ ! -x "$lmp" ]; then
-    echo "run.sh: no meniscus binary at $lmp (set lmp=...)" >&2
-    exit 1
-fi
+. "$here/../meniscus.sh"
 cd "$here"
 mkdir -p "$dname"
 "$lmp" -in poiseuille.lmp -var ny "$ny" -var nx "$nx" -var dname "$dname" -log none \

@@ -9,17 +9,7 @@ t_end=${t_end:-20}
 xlo=${xlo:--100}
 xhi=${xhi:-150}
 dname=${dname:-data-t${t_end}}
-if [ -z "${lmp:-}" ]; then
-    lmp=$here/../../target/release/meniscus
-    # build the program on first use (a fresh clone has none)
-    if [ ! -x "$lmp" ] || [ -n "$(find "$here/../../crates" -newer "$lmp" -name '*.rs' -print -quit 2>/dev/null)" ]; then
-        (cd "$here/../.." && cargo build --release -p meniscus --quiet)
-    fi
-fi
-if [ ! -x "$lmp" ]; then
-    echo "run.sh: no meniscus binary at $lmp (set lmp=...)" >&2
-    exit 1
-fi
+. "$here/../meniscus.sh"
 cd "$here"
 mkdir -p "$dname"
 "$lmp" -in shock.lmp -var t_end "$t_end" -var xlo "$xlo" -var xhi "$xhi" -var dname "$dname" \

@@ -9,17 +9,7 @@ nx=${nx:-40}
 ndim=${ndim:-2}
 t_end=${t_end:-0.5}
 dname=${dname:-data-nx${nx}-ndim${ndim}}
-if [ -z "${lmp:-}" ]; then
-    lmp=$here/../../target/release/meniscus
-    # build the program on first use (a fresh clone has none)
-    if [ ! -x "$lmp" ] || [ -n "$(find "$here/../../crates" -newer "$lmp" -name '*.rs' -print -quit 2>/dev/null)" ]; then
-        (cd "$here/../.." && cargo build --release -p meniscus --quiet)
-    fi
-fi
-if [ ! -x "$lmp" ]; then
-    echo "run.sh: no meniscus binary at $lmp (set lmp=...)" >&2
-    exit 1
-fi
+. "$here/../meniscus.sh"
 cd "$here"
 mkdir -p "$dname"
 "$lmp" -in square.lmp -var nx "$nx" -var ndim "$ndim" -var t_end "$t_end" -var dname "$dname" \
