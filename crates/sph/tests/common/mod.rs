@@ -1,5 +1,5 @@
-//! Builders shared by the validation tests: lattice boxes and the multiphase stack of the
-//! reference examples (rhosum/multiphase + colorgradient + taitwater/multiphase + surfacetension).
+//! Builders shared by the validation tests: lattice boxes, densities and masses, and the
+//! multiphase stack (from `sph::cases`).
 #![allow(dead_code)]
 
 use sph::lattice::{Lattice, LatticeStyle};
@@ -35,18 +35,11 @@ pub fn lattice_box(
     sim
 }
 
-/// Multiphase parameters for all types (equal per type here).
-#[derive(Clone, Copy)]
-pub struct Phase {
-    pub rho0: f64,
-    pub c0: f64,
-    pub eta: f64,
-    pub gamma: f64,
-    pub pb: f64,
-}
+pub use sph::cases::Phase;
 
-/// The reference's multiphase stack with cutoff `h`, surface tension `alpha[i][j]` (1-based
-/// types; `alpha[0]` unused), per-type phases.
+/// The reference's multiphase stack with cutoff `h`: with `surface`, the full stack of
+/// [`sph::cases::multiphase_stack`] (surface tension `alpha[i][j]`, 1-based types);
+/// without, only rhosum/multiphase + taitwater/multiphase (`alpha` unused).
 pub fn multiphase_stack(
     sim: &mut Simulation,
     h: f64,
@@ -54,8 +47,12 @@ pub fn multiphase_stack(
     alpha: &[Vec<f64>],
     surface: bool,
 ) {
+    if surface {
+        sph::cases::multiphase_stack(sim, h, phases, alpha);
+        return;
+    }
     let nt = sim.ntypes;
-    let mut styles = vec![
+    let styles = [
         StyleEntry {
             kind: StyleKind::RhoSumMultiphase,
             every: 1,
@@ -65,19 +62,6 @@ pub fn multiphase_stack(
             every: 0,
         },
     ];
-    if surface {
-        styles.insert(
-            1,
-            StyleEntry {
-                kind: StyleKind::ColorGradient,
-                every: 1,
-            },
-        );
-        styles.push(StyleEntry {
-            kind: StyleKind::SurfaceTension,
-            every: 0,
-        });
-    }
     let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).unwrap();
     for i in 1..=nt {
         for j in i..=nt {
@@ -94,34 +78,16 @@ pub fn multiphase_stack(
                 Coeff::RhoSumMultiphase { h },
             )
             .unwrap();
-            ff.set_coeff(
-                StyleKind::TaitWaterMultiphase,
-                i,
-                j,
-                Coeff::TaitWaterMultiphase {
-                    rho0: a.rho0,
-                    c0: a.c0,
-                    eta,
-                    gamma: a.gamma,
-                    h,
-                    pb: a.pb,
-                },
-            )
-            .unwrap();
-            if surface {
-                ff.set_coeff(
-                    StyleKind::ColorGradient,
-                    i,
-                    j,
-                    Coeff::ColorGradient {
-                        h,
-                        alpha: alpha[i as usize][j as usize],
-                    },
-                )
+            let c = Coeff::TaitWaterMultiphase {
+                rho0: a.rho0,
+                c0: a.c0,
+                eta,
+                gamma: a.gamma,
+                h,
+                pb: a.pb,
+            };
+            ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, c)
                 .unwrap();
-                ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h })
-                    .unwrap();
-            }
         }
     }
     sim.forcefield = Some(ff);
