@@ -162,7 +162,9 @@ fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                         cols.push(need.to_string());
                     }
                 }
-                let pvd = file.replace('*', "").trim_end_matches(".vtu").to_string() + ".pvd";
+                // flow.*.vtu → flow.pvd, flow*.vtu → flow.pvd, run.vtu → run.pvd
+                let stem = file.trim_end_matches(".vtu").replace('*', "");
+                let pvd = stem.trim_end_matches(['.', '_', '-']).to_string() + ".pvd";
                 Kind::Vtu {
                     cols,
                     pvd: PvdSeries::new(pvd),

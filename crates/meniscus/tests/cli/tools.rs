@@ -228,3 +228,84 @@ run 0
     assert!(ppm.starts_with(b"P6\n200 200\n255\n"), "{:?}", &ppm[..16]);
     assert_eq!(ppm.len(), 15 + 200 * 200 * 3);
 }
+
+/// `dump vtu` from a script: one raw-appended .vtu per frame plus the .pvd series with the
+/// times; read back with meshio (a real VTK reader) when python3 has it (CI installs it).
+#[test]
+fn dump_vtu_series_reads_in_meshio() {
+    let script = "\
+units si
+dimension 2
+atom_style meso/multiphase
+boundary p p p
+region box block 0 1 0 1 -0.01 0.01 units box
+create_box 1 box
+lattice sq 0.25 origin 0.5 0.5 0
+create_atoms 1 box
+set group all mass 0.0625
+set group all meso_rho 1.0
+pair_style sph/rhosum/multiphase 1
+pair_coeff * * 0.75
+compute rho all meso_rho/atom
+fix integrate all meso
+velocity all set 0.1 0 0 units box
+timestep 0.01
+dump v all vtu 5 flow.*.vtu id type x y z vx vy vz c_rho
+run 10
+";
+    let run = Run::new("dump_vtu").script(script);
+    let out = run.run(&[]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    let pvd = std::fs::read_to_string(run.dir.join("flow.pvd")).expect("a .pvd series");
+    let times: Vec<f64> = pvd
+        .split("timestep=\"")
+        .skip(1)
+        .map(|s| s.split('"').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 3, "{pvd}");
+    for (t, want) in times.iter().zip([0.0, 0.05, 0.1]) {
+        assert!((t - want).abs() < 1e-12, "{pvd}");
+    }
+    let vtus: Vec<_> = ["flow.0.vtu", "flow.5.vtu", "flow.10.vtu"]
+        .iter()
+        .map(|f| run.dir.join(f))
+        .collect();
+    for v in &vtus {
+        let head = std::fs::read(v).unwrap();
+        let text = String::from_utf8_lossy(&head[..head.len().min(2000)]).to_string();
+        assert!(
+            text.contains("encoding=\"raw\"") && text.contains("header_type=\"UInt64\""),
+            "{text}"
+        );
+    }
+    let have_meshio = std::process::Command::new("python3")
+        .args(["-c", "import meshio"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false);
+    if !have_meshio {
+        println!(
+            "note: python3 with meshio not found; the meshio check is skipped (pip install meshio)"
+        );
+        return;
+    }
+    let check = "import sys, meshio, numpy as np\n\
+m = meshio.read(sys.argv[1])\n\
+assert m.points.shape == (16, 3), m.points.shape\n\
+pd = m.point_data\n\
+assert sorted(pd['id'].reshape(-1).tolist()) == list(range(1, 17))\n\
+assert np.allclose(pd['v'][:, 0], 0.1)\n\
+assert np.all(pd['c_rho'] > 0.5)\n\
+print('OK', sorted(pd.keys()))\n";
+    let o = std::process::Command::new("python3")
+        .args(["-c", check])
+        .arg(&vtus[2])
+        .output()
+        .unwrap();
+    let so = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success() && so.contains("OK"),
+        "meshio: {so}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
