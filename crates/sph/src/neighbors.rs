@@ -139,74 +139,89 @@ impl NeighborList {
     /// Builds the lists with range `cutoff + skin`; neighbours appear in cell order, which is
     /// deterministic and independent of the thread count.
     pub fn build(domain: &Domain, p: &Particles, cutoff: f64, skin: f64) -> Self {
+        let mut nl = Self::default();
+        nl.rebuild(domain, p, cutoff, skin);
+        nl
+    }
+
+    /// Rebuilds the lists in place, reusing their storage: one pass counts each particle's
+    /// neighbours, a prefix sum gives the rows, a second pass fills them (so no second copy
+    /// of the list is ever held).
+    pub fn rebuild(&mut self, domain: &Domain, p: &Particles, cutoff: f64, skin: f64) {
         let range = cutoff + skin;
         let n = p.n_local();
+        self.range = range;
+        self.skin = skin;
+        self.x_built.clear();
+        self.x_built.extend_from_slice(&p.x[..n]);
+        self.offsets.clear();
+        self.offsets.resize(n + 1, 0);
         if range <= 0.0 {
             // no interactions: every row is empty
-            return Self {
-                offsets: vec![0; n + 1],
-                neighbors: Vec::new(),
-                x_built: p.x[..n].to_vec(),
-                range,
-                skin,
-            };
+            self.neighbors.clear();
+            return;
         }
         let grid = CellGrid::build(domain, p, range);
         let r2 = range * range;
         let dim = domain.dim;
         let x = &p.x;
-        let parts: Vec<(Vec<u32>, Vec<u32>)> = (0..n)
-            .into_par_iter()
-            .step_by(CHUNK)
-            .map(|s| {
-                let e = (s + CHUNK).min(n);
-                let mut counts = Vec::with_capacity(e - s);
-                let mut list = Vec::with_capacity((e - s) * 32);
-                for i in s..e {
-                    let before = list.len();
-                    let xi = x[i];
-                    let c = grid.coords(xi);
-                    let d = grid.dims;
-                    let zr = if dim == 3 {
-                        c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
-                    } else {
-                        0..=0
-                    };
-                    for cz in zr {
-                        for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
-                            for cx in c[0].saturating_sub(1)..=(c[0] + 1).min(d[0] - 1) {
-                                for &j in grid.cell([cx, cy, cz]) {
-                                    if j as usize != i && (x[j as usize] - xi).length_squared() < r2
-                                    {
-                                        list.push(j);
-                                    }
-                                }
+        // visits the candidates of particle i within range, in cell order
+        let each = |i: usize, f: &mut dyn FnMut(u32)| {
+            let xi = x[i];
+            let c = grid.coords(xi);
+            let d = grid.dims;
+            let zr = if dim == 3 {
+                c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
+            } else {
+                0..=0
+            };
+            for cz in zr {
+                for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
+                    for cx in c[0].saturating_sub(1)..=(c[0] + 1).min(d[0] - 1) {
+                        for &j in grid.cell([cx, cy, cz]) {
+                            if j as usize != i && (x[j as usize] - xi).length_squared() < r2 {
+                                f(j);
                             }
                         }
                     }
-                    counts.push((list.len() - before) as u32);
                 }
-                (counts, list)
-            })
-            .collect();
-        let mut offsets = Vec::with_capacity(n + 1);
-        offsets.push(0u32);
-        let total: usize = parts.iter().map(|(_, l)| l.len()).sum();
-        let mut neighbors = Vec::with_capacity(total);
-        for (counts, list) in parts {
-            for c in counts {
-                let last = *offsets.last().unwrap();
-                offsets.push(last + c);
             }
-            neighbors.extend_from_slice(&list);
+        };
+        self.offsets[1..]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, o)| {
+                let mut k = 0u32;
+                each(i, &mut |_| k += 1);
+                *o = k;
+            });
+        for i in 0..n {
+            self.offsets[i + 1] += self.offsets[i];
         }
-        Self {
-            offsets,
-            neighbors,
-            x_built: p.x[..n].to_vec(),
-            range,
-            skin,
+        let total = self.offsets[n] as usize;
+        self.neighbors.clear();
+        self.neighbors.resize(total, 0);
+        // fill: split the list into the rows of CHUNK particles and fill them in parallel
+        let offsets = &self.offsets;
+        let mut rows: Vec<(usize, &mut [u32])> = Vec::with_capacity(n.div_ceil(CHUNK));
+        let mut rest: &mut [u32] = &mut self.neighbors;
+        let mut s = 0;
+        while s < n {
+            let e = (s + CHUNK).min(n);
+            let (a, b) = rest.split_at_mut((offsets[e] - offsets[s]) as usize);
+            rows.push((s, a));
+            rest = b;
+            s = e;
         }
+        rows.into_par_iter().for_each(|(s, out)| {
+            let mut k = 0;
+            for i in s..(s + CHUNK).min(n) {
+                each(i, &mut |j| {
+                    out[k] = j;
+                    k += 1;
+                });
+            }
+        });
     }
 
     /// Neighbours of owned particle `i`.

@@ -260,25 +260,34 @@ impl Particles {
 
     /// A copy of the owned particles only (no ghosts).
     pub fn clone_owned(&self) -> Particles {
-        let n = self.n_local;
-        Particles {
-            x: self.x[..n].to_vec(),
-            v: self.v[..n].to_vec(),
-            vest: self.vest[..n].to_vec(),
-            f: self.f[..n].to_vec(),
-            colour: self.colour[..n].to_vec(),
-            rho: self.rho[..n].to_vec(),
-            drho: self.drho[..n].to_vec(),
-            e: self.e[..n].to_vec(),
-            de: self.de[..n].to_vec(),
-            cv: self.cv[..n].to_vec(),
-            mass: self.mass[..n].to_vec(),
-            kind: self.kind[..n].to_vec(),
-            id: self.id[..n].to_vec(),
-            mask: self.mask[..n].to_vec(),
-            image: self.image[..n].to_vec(),
-            n_local: n,
+        let mut p = Particles::default();
+        self.copy_owned_into(&mut p);
+        p
+    }
+
+    /// Copies the owned particles into `dst`, reusing its storage (no ghosts).
+    pub fn copy_owned_into(&self, dst: &mut Particles) {
+        fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
+            d.clear();
+            d.extend_from_slice(s);
         }
+        let n = self.n_local;
+        put(&mut dst.x, &self.x[..n]);
+        put(&mut dst.v, &self.v[..n]);
+        put(&mut dst.vest, &self.vest[..n]);
+        put(&mut dst.f, &self.f[..n]);
+        put(&mut dst.colour, &self.colour[..n]);
+        put(&mut dst.rho, &self.rho[..n]);
+        put(&mut dst.drho, &self.drho[..n]);
+        put(&mut dst.e, &self.e[..n]);
+        put(&mut dst.de, &self.de[..n]);
+        put(&mut dst.cv, &self.cv[..n]);
+        put(&mut dst.mass, &self.mass[..n]);
+        put(&mut dst.kind, &self.kind[..n]);
+        put(&mut dst.id, &self.id[..n]);
+        put(&mut dst.mask, &self.mask[..n]);
+        put(&mut dst.image, &self.image[..n]);
+        dst.n_local = n;
     }
 
     /// Index of the owned particle with id `id` (linear search; for set-up and tests).

@@ -405,9 +405,9 @@ impl Simulation {
         }
         if rc > 0.0 {
             self.halo.rebuild(&self.domain, &mut self.particles, range);
-            self.nlist = NeighborList::build(&self.domain, &self.particles, rc, skin);
+            self.nlist.rebuild(&self.domain, &self.particles, rc, skin);
         } else {
-            self.nlist = NeighborList::build(&self.domain, &self.particles, 0.0, 0.0);
+            self.nlist.rebuild(&self.domain, &self.particles, 0.0, 0.0);
         }
         self.rebuilds += 1;
         self.timings.neighbor += t0.elapsed().as_secs_f64();
@@ -779,14 +779,24 @@ impl Simulation {
         })
     }
 
+    /// Keeps a copy of the owned state, reusing the previous copy's storage.
     fn snapshot(&mut self) {
-        let particles = self.particles.clone_owned();
-        self.last_good = Some(Snapshot {
-            step: self.step,
-            time: self.time,
-            particles,
-            domain: self.domain.clone(),
-        });
+        match &mut self.last_good {
+            Some(snap) => {
+                self.particles.copy_owned_into(&mut snap.particles);
+                snap.step = self.step;
+                snap.time = self.time;
+                snap.domain = self.domain.clone();
+            }
+            None => {
+                self.last_good = Some(Snapshot {
+                    step: self.step,
+                    time: self.time,
+                    particles: self.particles.clone_owned(),
+                    domain: self.domain.clone(),
+                })
+            }
+        }
     }
 
     /// Prepares a run: checks the set-up, sets ṽ = v for `fix meso`, builds lists and ghosts,
