@@ -38,61 +38,15 @@ fn main() {
     } else {
         r0
     };
-    let styles = [
-        StyleEntry {
-            kind: StyleKind::RhoSumMultiphase,
-            every: 1,
-        },
-        StyleEntry {
-            kind: StyleKind::ColorGradient,
-            every: 1,
-        },
-        StyleEntry {
-            kind: StyleKind::TaitWaterMultiphase,
-            every: 0,
-        },
-        StyleEntry {
-            kind: StyleKind::SurfaceTension,
-            every: 0,
-        },
-    ];
-    let mut ff = ForceField::new(3, 2, &styles).unwrap();
-    for (i, j) in [(1, 1), (1, 2), (2, 2)] {
-        ff.set_coeff(
-            StyleKind::RhoSumMultiphase,
-            i,
-            j,
-            Coeff::RhoSumMultiphase { h },
-        )
-        .unwrap();
-        ff.set_coeff(
-            StyleKind::ColorGradient,
-            i,
-            j,
-            Coeff::ColorGradient {
-                h,
-                alpha: if i != j { alpha } else { 0.0 },
-            },
-        )
-        .unwrap();
-        ff.set_coeff(
-            StyleKind::TaitWaterMultiphase,
-            i,
-            j,
-            Coeff::TaitWaterMultiphase {
-                rho0: 1.0,
-                c0: 10.0,
-                eta,
-                gamma: 1.0,
-                h,
-                pb: 0.0,
-            },
-        )
-        .unwrap();
-        ff.set_coeff(StyleKind::SurfaceTension, i, j, Coeff::SurfaceTension { h })
-            .unwrap();
-    }
-    sim.forcefield = Some(ff);
+    let ph = sph::cases::Phase {
+        rho0: 1.0,
+        c0: 10.0,
+        eta,
+        gamma: 1.0,
+        pb: 0.0,
+    };
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
+    sph::cases::multiphase_stack(&mut sim, h, &[ph, ph], &a);
     sim.add_fix(NamedFix {
         id: "i".into(),
         group: 1,

@@ -18,6 +18,36 @@ fn mean_pressure(sim: &Simulation, ph: Phase, sel: impl Fn(usize) -> bool) -> f6
     s / n
 }
 
+/// A periodic box of side `l` on a lattice of spacing `dx` where the particles with
+/// `inside(x)` are phase 2 and the others phase 1 (both `ph`, ρ = ρ₀), interface tension
+/// `alpha`, h = 3dx, `fix meso`, and dt from the viscous, capillary and acoustic limits.
+fn drop_in_box(
+    dim: usize,
+    l: f64,
+    dx: f64,
+    ph: Phase,
+    alpha: f64,
+    inside: impl Fn(DVec3) -> bool,
+) -> Simulation {
+    let mut sim = lattice_box(dim, [l, l, l], dx, 2, [Boundary::Periodic; 3]);
+    for i in 0..sim.particles.n_local() {
+        if inside(sim.particles.x[i]) {
+            sim.particles.kind[i] = 2;
+        }
+    }
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
+    multiphase_stack(&mut sim, 3.0 * dx, &[ph, ph], &a, true);
+    set_phase_density(&mut sim, 1, ph.rho0, dx);
+    set_phase_density(&mut sim, 2, ph.rho0, dx);
+    integrate_all(&mut sim);
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, ph.rho0, ph.eta),
+        timestep::capillary(dx, ph.rho0, alpha),
+        timestep::acoustic(dx, ph.c0),
+    ]);
+    sim
+}
+
 /// Laplace: a 2-D circular droplet of radius R in a second phase of equal density and
 /// viscosity has an inner pressure higher by Δp = σ/R, with σ = α (the pair tension).
 /// R/dx = 15 (R = 0.25, dx = 1/60), time-averaged over the second half of t ∈ [0, 0.3].
@@ -31,13 +61,7 @@ fn static_droplet_laplace_2d() {
     let h = 3.0 * dx;
     let r0 = 0.25;
     let alpha = 1.0;
-    let mut sim = lattice_box(2, [1.0, 1.0, 0.0], dx, 2, [Boundary::Periodic; 3]);
     let c = DVec3::new(0.5, 0.5, 0.0);
-    for i in 0..sim.particles.n_local() {
-        if (sim.particles.x[i] - c).length() < r0 {
-            sim.particles.kind[i] = 2;
-        }
-    }
     let ph = Phase {
         rho0: 1.0,
         c0: 10.0,
@@ -45,16 +69,7 @@ fn static_droplet_laplace_2d() {
         gamma: 1.0,
         pb: 0.0,
     };
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
-    set_phase_density(&mut sim, 1, 1.0, dx);
-    set_phase_density(&mut sim, 2, 1.0, dx);
-    integrate_all(&mut sim);
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, 0.05),
-        timestep::capillary(dx, 1.0, alpha),
-        timestep::acoustic(dx, 10.0),
-    ]);
+    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, |x| (x - c).length() < r0);
     let nsteps = (0.3 / sim.dt).round() as u64;
     let half = nsteps / 2;
     let mut dp_sum = 0.0;
@@ -94,14 +109,6 @@ fn static_droplet_laplace_2d() {
 fn square_relaxes_to_circle_2d() {
     let nx = 50;
     let dx = 1.0 / nx as f64;
-    let h = 3.0 * dx;
-    let mut sim = lattice_box(2, [1.0, 1.0, 0.0], dx, 2, [Boundary::Periodic; 3]);
-    for i in 0..sim.particles.n_local() {
-        let x = sim.particles.x[i];
-        if (x.x - 0.5).abs() < 0.2 && (x.y - 0.5).abs() < 0.2 {
-            sim.particles.kind[i] = 2;
-        }
-    }
     let ph = Phase {
         rho0: 1.0,
         c0: 10.0,
@@ -110,16 +117,9 @@ fn square_relaxes_to_circle_2d() {
         pb: 0.0,
     };
     let alpha = 0.2;
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
-    set_phase_density(&mut sim, 1, 1.0, dx);
-    set_phase_density(&mut sim, 2, 1.0, dx);
-    integrate_all(&mut sim);
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, 0.05),
-        timestep::capillary(dx, 1.0, alpha),
-        timestep::acoustic(dx, 10.0),
-    ]);
+    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, |x| {
+        (x.x - 0.5).abs() < 0.2 && (x.y - 0.5).abs() < 0.2
+    });
     let rg = |s: &Simulation| {
         let p = &s.particles;
         let (xs, ys): (Vec<f64>, Vec<f64>) = (0..p.n_local())
@@ -161,13 +161,7 @@ fn static_sphere_laplace_3d() {
     let h = 3.0 * dx;
     let r0 = 0.25;
     let alpha = 0.2;
-    let mut sim = lattice_box(3, [l, l, l], dx, 2, [Boundary::Periodic; 3]);
     let c = DVec3::splat(l / 2.0);
-    for i in 0..sim.particles.n_local() {
-        if (sim.particles.x[i] - c).length() < r0 {
-            sim.particles.kind[i] = 2;
-        }
-    }
     let ph = Phase {
         rho0: 1.0,
         c0: 10.0,
@@ -175,16 +169,7 @@ fn static_sphere_laplace_3d() {
         gamma: 1.0,
         pb: 0.0,
     };
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
-    set_phase_density(&mut sim, 1, 1.0, dx);
-    set_phase_density(&mut sim, 2, 1.0, dx);
-    integrate_all(&mut sim);
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, ph.eta),
-        timestep::capillary(dx, 1.0, alpha),
-        timestep::acoustic(dx, 10.0),
-    ]);
+    let mut sim = drop_in_box(3, l, dx, ph, alpha, |x| (x - c).length() < r0);
     let nsteps = (0.6 / sim.dt).round() as u64;
     let start = nsteps / 2;
     let (mut sum, mut cnt) = (0.0, 0.0);
@@ -223,16 +208,7 @@ fn cube_relaxes_to_sphere_3d() {
     let l = 0.8;
     let dx = l / nx as f64;
     let h = 3.0 * dx;
-    let mut sim = lattice_box(3, [l, l, l], dx, 2, [Boundary::Periodic; 3]);
     let c = DVec3::splat(l / 2.0);
-    for i in 0..sim.particles.n_local() {
-        let d = sim.particles.x[i] - c;
-        if d.x.abs() < 0.2 && d.y.abs() < 0.2 && d.z.abs() < 0.2 {
-            sim.particles.kind[i] = 2;
-        }
-    }
-    let n2 = sim.particles.kind.iter().filter(|&&k| k == 2).count();
-    let r0 = (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
     let ph = Phase {
         rho0: 1.0,
         c0: 10.0,
@@ -241,16 +217,12 @@ fn cube_relaxes_to_sphere_3d() {
         pb: 0.0,
     };
     let alpha = 0.2;
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
-    set_phase_density(&mut sim, 1, 1.0, dx);
-    set_phase_density(&mut sim, 2, 1.0, dx);
-    integrate_all(&mut sim);
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, ph.eta),
-        timestep::capillary(dx, 1.0, alpha),
-        timestep::acoustic(dx, 10.0),
-    ]);
+    let mut sim = drop_in_box(3, l, dx, ph, alpha, |x| {
+        let d = x - c;
+        d.x.abs() < 0.2 && d.y.abs() < 0.2 && d.z.abs() < 0.2
+    });
+    let n2 = sim.particles.kind.iter().filter(|&&k| k == 2).count();
+    let r0 = (3.0 * n2 as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
     let rg = |s: &Simulation| {
         let p = &s.particles;
         let sel: Vec<usize> = (0..p.n_local()).filter(|&i| p.kind[i] == 2).collect();
