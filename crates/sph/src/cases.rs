@@ -26,8 +26,21 @@ pub struct Phase {
 /// taitwater/multiphase, surfacetension) with cutoff `h` on all type pairs; `alpha[i][j]` is
 /// the tension of the i–j interface (1-based; like pairs usually 0).
 pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &[Vec<f64>]) {
+    multiphase_stack_with(sim, h, phases, alpha, StyleKind::SurfaceTension, false);
+}
+
+/// [`multiphase_stack`] with the given surface-tension style (`SurfaceTension` or
+/// `SurfaceTensionReference`) and optionally `sph/contactangle` on the `pair_style` line.
+pub fn multiphase_stack_with(
+    sim: &mut Simulation,
+    h: f64,
+    phases: &[Phase],
+    alpha: &[Vec<f64>],
+    surface: StyleKind,
+    contact_angle: bool,
+) {
     let nt = sim.ntypes;
-    let styles = [
+    let mut styles = vec![
         StyleEntry {
             kind: StyleKind::RhoSumMultiphase,
             every: 1,
@@ -41,10 +54,16 @@ pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &
             every: 0,
         },
         StyleEntry {
-            kind: StyleKind::SurfaceTension,
+            kind: surface,
             every: 0,
         },
     ];
+    if contact_angle {
+        styles.push(StyleEntry {
+            kind: StyleKind::ContactAngle,
+            every: 0,
+        });
+    }
     let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).expect("valid styles");
     for i in 1..=nt {
         for j in i..=nt {
@@ -81,11 +100,7 @@ pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &
                     pb: a.pb,
                 },
             );
-            set(
-                &mut ff,
-                StyleKind::SurfaceTension,
-                Coeff::SurfaceTension { h },
-            );
+            set(&mut ff, surface, Coeff::SurfaceTension { h });
         }
     }
     sim.forcefield = Some(ff);
@@ -98,6 +113,77 @@ pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &
 /// (group bit 1); dt from the viscous, capillary (largest α) and acoustic limits.
 /// Returns the simulation and the height of the wall surface.
 pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
+    wetting(
+        nx,
+        &WettingCase {
+            wall: WallModel::Tensions {
+                gd: 1.0,
+                gw: 1.0,
+                dw: alpha_dw,
+            },
+            ..WettingCase::default()
+        },
+    )
+}
+
+/// How the wall of [`wetting`] wets.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WallModel {
+    /// The three pair tensions α_gd, α_gw, α_dw (`sph/colorgradient` on the wall pairs).
+    Tensions {
+        /// Gas–droplet tension.
+        gd: f64,
+        /// Gas–wall tension.
+        gw: f64,
+        /// Droplet–wall tension.
+        dw: f64,
+    },
+    /// The contact angle θ (degrees, through the droplet) as an input (`sph/contactangle`),
+    /// with the gas–droplet tension α_gd.
+    Angle {
+        /// Contact angle, degrees.
+        theta: f64,
+        /// Gas–droplet tension.
+        gd: f64,
+    },
+}
+
+/// The set-up of [`wetting`] (default: the lecture's case 2 with the corrected stress).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WettingCase {
+    /// Wall model (default: case 2, α = 1, 1, 0.5).
+    pub wall: WallModel,
+    /// Use `sph/surfacetension/reference` (the reference's exact stress) (default: false).
+    pub reference: bool,
+    /// Gravity on the fluids, pointing towards the bottom wall (default: 0).
+    pub gravity: f64,
+    /// Droplet radius of the initial half-disc (default: 0.1875).
+    pub radius: f64,
+    /// Sound speed of every phase (default: 10, the reference's).
+    pub c0: f64,
+}
+
+impl Default for WettingCase {
+    fn default() -> Self {
+        WettingCase {
+            wall: WallModel::Tensions {
+                gd: 1.0,
+                gw: 1.0,
+                dw: 0.5,
+            },
+            reference: false,
+            gravity: 0.0,
+            radius: 0.1875,
+            c0: 10.0,
+        }
+    }
+}
+
+/// The lecture's contact-angle geometry (see [`contact_angle`]) with any wall model, the
+/// reference or the corrected stress, and optional gravity. The time step includes every
+/// tension (the reference's script leaves α_dw out). Returns the simulation and the height
+/// of the wall surface.
+pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
     let side = 1.0 + 6.0 * dx;
@@ -113,10 +199,11 @@ pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
     let (ylo, yhi) = (3.0 * dx, 1.0 + 3.0 * dx);
     let xc = 0.5 * side;
     let wall_bit = sim.groups.find_or_create("wall").expect("group");
+    let fluid_bit = sim.groups.find_or_create("fluid").expect("group");
     for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
         let kind = if x.y < ylo || x.y > yhi {
             3
-        } else if (x.x - xc).powi(2) + (x.y - ylo).powi(2) <= 0.1875f64.powi(2) {
+        } else if (x.x - xc).powi(2) + (x.y - ylo).powi(2) <= case.radius.powi(2) {
             2
         } else {
             1
@@ -127,24 +214,51 @@ pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
         sim.add_particle(p).expect("valid particle");
     }
     for i in 0..sim.particles.n_local() {
-        if sim.particles.kind[i] == 3 {
-            sim.particles.mask[i] |= wall_bit;
-        }
+        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
+            wall_bit
+        } else {
+            fluid_bit
+        };
     }
     let ph = Phase {
         rho0: 1.0,
-        c0: 10.0,
+        c0: case.c0,
         eta: 0.05,
         gamma: 1.0,
         pb: 0.0,
     };
+    let (gd, gw, dw) = match case.wall {
+        WallModel::Tensions { gd, gw, dw } => (gd, gw, dw),
+        WallModel::Angle { gd, .. } => (gd, 0.0, 0.0),
+    };
     let a = vec![
         vec![0.0; 4],
-        vec![0.0, 0.0, 1.0, 1.0],
-        vec![0.0, 1.0, 0.0, alpha_dw],
-        vec![0.0, 1.0, alpha_dw, 0.0],
+        vec![0.0, 0.0, gd, gw],
+        vec![0.0, gd, 0.0, dw],
+        vec![0.0, gw, dw, 0.0],
     ];
-    multiphase_stack(&mut sim, h, &[ph, ph, ph], &a);
+    let surface = if case.reference {
+        StyleKind::SurfaceTensionReference
+    } else {
+        StyleKind::SurfaceTension
+    };
+    let angle = match case.wall {
+        WallModel::Angle { theta, .. } => Some(theta),
+        WallModel::Tensions { .. } => None,
+    };
+    multiphase_stack_with(&mut sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
+    let mut tmax = gd.max(gw).max(dw);
+    if let Some(theta) = angle {
+        let ff = sim.forcefield.as_mut().expect("force field");
+        ff.set_coeff(
+            StyleKind::ContactAngle,
+            2,
+            3,
+            Coeff::ContactAngle { theta, against: 1 },
+        )
+        .expect("valid contact angle");
+        tmax = gd;
+    }
     sim.add_fix(NamedFix {
         id: "wall".into(),
         group: wall_bit,
@@ -153,6 +267,16 @@ pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
             region: None,
         },
     });
+    if case.gravity != 0.0 {
+        sim.add_fix(NamedFix {
+            id: "gravity".into(),
+            group: fluid_bit,
+            fix: Fix::Gravity {
+                magnitude: Value::Const(case.gravity),
+                direction: DVec3::new(0.0, -1.0, 0.0),
+            },
+        });
+    }
     sim.add_fix(NamedFix {
         id: "integrate".into(),
         group: 1,
@@ -160,8 +284,8 @@ pub fn contact_angle(nx: usize, alpha_dw: f64) -> (Simulation, f64) {
     });
     sim.dt = timestep::min_of(&[
         timestep::viscous(dx, 1.0, 0.05),
-        timestep::capillary(dx, 1.0, 1f64.max(alpha_dw)),
-        timestep::acoustic(dx, 10.0),
+        timestep::capillary(dx, 1.0, tmax),
+        timestep::acoustic(dx, case.c0),
     ]);
     (sim, ylo)
 }

@@ -19,6 +19,7 @@ use crate::neighbors::NeighborList;
 use crate::particles::Particles;
 use crate::physics::density::DensitySum;
 use crate::physics::surface::{self, Sym3};
+use crate::physics::wetting::StressForm;
 use crate::physics::{colour, eos, heat, multiphase, tait, Clamp, StyleKind};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -47,6 +48,15 @@ pub enum Coeff {
     SurfaceTension {
         /// Cutoff.
         h: f64,
+    },
+    /// `sph/contactangle` for (I, J) = (phase d, wall w): d meets w at `theta` degrees
+    /// (through d) against phase `against` (g); sets the colour-gradient α of the pairs (d, w)
+    /// and (g, w) from α_gd (physics::wetting).
+    ContactAngle {
+        /// Contact angle through phase I, degrees, in (0, 180).
+        theta: f64,
+        /// The other fluid phase g.
+        against: u32,
     },
     /// `sph/taitwater`: ρ₀ c₀ α h.
     TaitWater {
@@ -133,6 +143,7 @@ impl Coeff {
             | Coeff::Lj { h, .. }
             | Coeff::HeatConduction { h, .. }
             | Coeff::HeatConductionMultiphase { h, .. } => h,
+            Coeff::ContactAngle { .. } => 0.0,
         }
     }
 
@@ -156,7 +167,22 @@ impl Coeff {
                 h: v[0],
                 alpha: v[1],
             },
-            StyleKind::SurfaceTension => Coeff::SurfaceTension { h: v[0] },
+            StyleKind::SurfaceTension | StyleKind::SurfaceTensionReference => {
+                Coeff::SurfaceTension { h: v[0] }
+            }
+            StyleKind::ContactAngle => {
+                if v[1].fract() != 0.0 || v[1] < 1.0 {
+                    return Err(SphError::InvalidParameter {
+                        name: "against",
+                        value: v[1],
+                        why: "must be a type number",
+                    });
+                }
+                Coeff::ContactAngle {
+                    theta: v[0],
+                    against: v[1] as u32,
+                }
+            }
             StyleKind::TaitWater => Coeff::TaitWater {
                 rho0: v[0],
                 c0: v[1],
@@ -206,8 +232,10 @@ pub struct PairEntry {
     pub rho_h: f64,
     /// Colour gradient: cutoff and α.
     pub colour: Option<(f64, f64)>,
-    /// Surface-tension cutoff (0 = none).
+    /// Surface-tension cutoff (0 = none, or a pair with a rigid wall under the corrected stress).
     pub surface_h: f64,
+    /// Surface-tension cutoff as given by `pair_coeff` (0 = none).
+    pub surface_coeff_h: f64,
     /// `sph/taitwater`: α, h.
     pub tait: Option<(f64, f64)>,
     /// `sph/taitwater/morris`: μ, h.
@@ -259,6 +287,12 @@ pub struct ForceField {
     morris_types: Vec<Option<TaitType>>,
     mp_types: Vec<Option<TaitType>>,
     lj_lrc: Vec<f64>,
+    /// How the surface stress is built (physics::wetting).
+    stress_form: StressForm,
+    /// `sph/contactangle` lines: (phase d, wall w, θ in degrees, phase g).
+    contact_angles: Vec<(u32, u32, f64, u32)>,
+    /// Per type: a rigid wall (held by `fix setforce 0 0 0`; set at each run's set-up).
+    rigid: Vec<bool>,
 }
 
 /// Per-particle quantities computed before the force pass (reused between steps).
@@ -269,7 +303,9 @@ pub struct Scratch {
     mp: Vec<f64>,
     ideal: Vec<[f64; 2]>,
     lj: Vec<[f64; 2]>,
-    stress: Vec<Sym3>,
+    pub(crate) stress: Vec<Sym3>,
+    /// Wall-layer tension of the corrected stress (crate::surface_stress).
+    pub(crate) wall: crate::surface_stress::WallScratch,
 }
 
 /// Particles per rayon work item in the passes.
@@ -294,6 +330,11 @@ impl ForceField {
             }
         }
         let has = |k: StyleKind| styles.iter().any(|s| s.kind == k);
+        if has(StyleKind::SurfaceTension) && has(StyleKind::SurfaceTensionReference) {
+            return Err(SphError::Setup(
+                "sph/surfacetension and sph/surfacetension/reference cannot be combined".into(),
+            ));
+        }
         if has(StyleKind::RhoSum) && has(StyleKind::RhoSumMultiphase) {
             return Err(SphError::Setup(
                 "sph/rhosum and sph/rhosum/multiphase cannot be combined".into(),
@@ -310,6 +351,13 @@ impl ForceField {
             morris_types: vec![None; nt1],
             mp_types: vec![None; nt1],
             lj_lrc: vec![0.0; nt1],
+            stress_form: if has(StyleKind::SurfaceTensionReference) {
+                StressForm::REFERENCE
+            } else {
+                StressForm::CORRECTED
+            },
+            contact_angles: Vec::new(),
+            rigid: vec![false; nt1],
         })
     }
 
@@ -360,6 +408,9 @@ impl ForceField {
                     style.name()
                 ))
             })?;
+        if let Coeff::ContactAngle { theta, against } = c {
+            return self.set_contact_angle(s, i, j, theta, against);
+        }
         positive("h", c.h())?;
         let nt1 = self.ntypes + 1;
         let (a, b) = (i as usize, j as usize);
@@ -371,7 +422,11 @@ impl ForceField {
                 non_negative("alpha", alpha)?;
                 e.colour = Some((h, alpha));
             }
-            Coeff::SurfaceTension { h } => e.surface_h = h,
+            Coeff::SurfaceTension { h } => {
+                e.surface_h = h;
+                e.surface_coeff_h = h;
+            }
+            Coeff::ContactAngle { .. } => unreachable!("handled above"),
             Coeff::TaitWater { rho0, c0, alpha, h } => {
                 positive("rho0", rho0)?;
                 non_negative("c0", c0)?;
@@ -447,6 +502,7 @@ impl ForceField {
         self.table[b * nt1 + a] = e;
         self.set[s][a * nt1 + b] = true;
         self.set[s][b * nt1 + a] = true;
+        self.resolve_contact_angles();
         Ok(())
     }
 
@@ -487,6 +543,8 @@ impl ForceField {
             StyleKind::ColorGradient,
             StyleKind::TaitWaterMultiphase,
             StyleKind::SurfaceTension,
+            StyleKind::SurfaceTensionReference,
+            StyleKind::ContactAngle,
             StyleKind::HeatConductionMultiphase,
             StyleKind::HeatConductionPhaseChange,
         ];
@@ -547,6 +605,104 @@ impl ForceField {
     /// Whether the force field has a surface-tension style.
     pub fn has_surface(&self) -> bool {
         self.style(StyleKind::SurfaceTension).is_some()
+            || self.style(StyleKind::SurfaceTensionReference).is_some()
+    }
+
+    // ---- wetting (physics::wetting, docs/wetting.md) ----
+
+    /// Dimension (2 or 3).
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// How `sph/surfacetension` builds the surface stress: [`StressForm::CORRECTED`] unless
+    /// the `pair_style` line lists `sph/surfacetension/reference`.
+    pub fn stress_form(&self) -> StressForm {
+        self.stress_form
+    }
+
+    /// Overrides the stress form (for the diagnosis experiments of docs/wetting.md; scripts
+    /// choose between the two named styles instead).
+    pub fn set_stress_form(&mut self, form: StressForm) {
+        self.stress_form = form;
+        let rigid = self.rigid.clone();
+        self.set_rigid_types(&rigid);
+    }
+
+    /// Per type (index 0 unused): whether it is a rigid wall.
+    pub fn rigid_types(&self) -> &[bool] {
+        &self.rigid
+    }
+
+    /// Marks the rigid wall types (`rigid[t]`, index 0 unused). Under a stress form with
+    /// `rigid_walls`, pairs with a rigid type get no surface-stress force.
+    pub fn set_rigid_types(&mut self, rigid: &[bool]) {
+        let nt1 = self.ntypes + 1;
+        for (t, r) in self.rigid.iter_mut().enumerate() {
+            *r = rigid.get(t).copied().unwrap_or(false);
+        }
+        let drop_walls = self.stress_form.rigid_walls;
+        for a in 0..nt1 {
+            for b in 0..nt1 {
+                let e = &mut self.table[a * nt1 + b];
+                e.surface_h = if drop_walls && (self.rigid[a] || self.rigid[b]) {
+                    0.0
+                } else {
+                    e.surface_coeff_h
+                };
+            }
+        }
+    }
+
+    /// `pair_coeff d w sph/contactangle θ g`.
+    fn set_contact_angle(&mut self, s: usize, d: u32, w: u32, theta: f64, g: u32) -> Result<()> {
+        if !(theta > 0.0 && theta < 180.0) {
+            return Err(SphError::InvalidParameter {
+                name: "theta",
+                value: theta,
+                why: "must lie strictly between 0 and 180 degrees",
+            });
+        }
+        if g == 0 || g > self.ntypes as u32 {
+            return Err(SphError::UnknownType {
+                kind: g,
+                ntypes: self.ntypes as u32,
+            });
+        }
+        if g == d || g == w || d == w {
+            return Err(SphError::Setup(format!(
+                "sph/contactangle needs three different types (phase {d}, wall {w}, against {g})"
+            )));
+        }
+        self.contact_angles.retain(|c| !(c.0 == d && c.1 == w));
+        self.contact_angles.push((d, w, theta, g));
+        let nt1 = self.ntypes + 1;
+        let (a, b) = (d as usize, w as usize);
+        self.set[s][a * nt1 + b] = true;
+        self.set[s][b * nt1 + a] = true;
+        self.resolve_contact_angles();
+        Ok(())
+    }
+
+    /// Sets the wall pairs' colour-gradient α of every `sph/contactangle` line whose fluid
+    /// pair already has its α (order of the `pair_coeff` lines does not matter).
+    fn resolve_contact_angles(&mut self) {
+        let nt1 = self.ntypes + 1;
+        for &(d, w, theta, g) in &self.contact_angles {
+            let Some((h, alpha_gd)) = self.table[d as usize * nt1 + g as usize].colour else {
+                continue;
+            };
+            let (alpha_dw, alpha_gw) = crate::physics::wetting::wall_tensions(theta, alpha_gd);
+            for (f, alpha) in [(d, alpha_dw), (g, alpha_gw)] {
+                let (a, b) = (f as usize, w as usize);
+                let mut e = self.table[a * nt1 + b];
+                let hh = e.colour.map(|c| c.0).unwrap_or(h);
+                e.colour = Some((hh, alpha));
+                e.cut2 = e.cut2.max(hh * hh);
+                self.table[a * nt1 + b] = e;
+                self.table[b * nt1 + a] = e;
+            }
+        }
     }
 
     fn style(&self, k: StyleKind) -> Option<StyleEntry> {
@@ -723,7 +879,7 @@ impl ForceField {
                 }
             });
         }
-        if has(StyleKind::SurfaceTension) {
+        if self.has_surface() {
             s.stress.resize(n, Sym3::default());
             let dim = self.dim;
             s.stress

@@ -25,6 +25,7 @@ pub mod particles;
 pub mod physics;
 pub mod region;
 pub mod simulation;
+pub mod surface_stress;
 pub mod timestep;
 
 pub use domain::{Boundary, Domain};
@@ -34,5 +35,6 @@ pub use forcefield::{Coeff, ForceField, StyleEntry};
 pub use glam::DVec3;
 pub use kernel::{Kernel, KernelFn};
 pub use particles::{ParticleInit, Particles};
+pub use physics::wetting::StressForm;
 pub use physics::{Clamp, StyleKind};
 pub use simulation::{Control, Hooks, NoHooks, Simulation, View};

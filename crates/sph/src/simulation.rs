@@ -442,6 +442,7 @@ impl Simulation {
                 &self.nlist,
                 &mut self.fscratch,
             );
+            crate::surface_stress::hold_wall_density(ff, &mut self.particles); // wetting
             self.halo.forward(&mut self.particles, Field::Density);
             fused::prepare(ff.multiphase_types(), &self.particles, &mut self.fscratch);
             let t1 = Instant::now();
@@ -451,9 +452,25 @@ impl Simulation {
             }
             if ff.has_surface() {
                 fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
+                // wetting: the corrected per-interface stress (physics::wetting)
+                crate::surface_stress::fused(
+                    ff,
+                    table,
+                    &self.particles,
+                    &self.nlist,
+                    &mut self.fscratch,
+                    &mut self.scratch.wall,
+                    self.halo.sources(),
+                );
             }
             let t2 = Instant::now();
             fused::forces(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
+            crate::surface_stress::wall_force(
+                ff,
+                &mut self.particles,
+                &self.nlist,
+                &self.scratch.wall,
+            );
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
             self.timings.colour += (t2 - t1).as_secs_f64();
@@ -463,6 +480,7 @@ impl Simulation {
         let t0 = Instant::now();
         if ff.density_due(self.step) {
             ff.density_pass(&mut self.particles, &self.nlist);
+            crate::surface_stress::hold_wall_density(ff, &mut self.particles); // wetting
             self.halo.forward(&mut self.particles, Field::Density);
         }
         let t1 = Instant::now();
@@ -472,8 +490,17 @@ impl Simulation {
         }
         let t2 = Instant::now();
         ff.prepare(&self.particles, &mut self.scratch);
+        // wetting: the corrected per-interface stress (physics::wetting)
+        crate::surface_stress::general(
+            ff,
+            &self.particles,
+            &self.nlist,
+            &mut self.scratch,
+            self.halo.sources(),
+        );
         let t3 = Instant::now();
         ff.force_pass(&mut self.particles, &self.nlist, &self.scratch);
+        crate::surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.scratch.wall);
         let t4 = Instant::now();
         self.timings.density += (t1 - t0).as_secs_f64();
         self.timings.colour += (t2 - t1).as_secs_f64();
@@ -784,6 +811,7 @@ impl Simulation {
     /// evaluates forces once and applies the post-force fixes (LAMMPS `setup`).
     pub fn setup(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
         self.validate()?;
+        crate::surface_stress::detect_walls(self); // wetting: rigid wall types
         self.fused = if self.fused_enabled {
             self.forcefield.as_ref().and_then(|f| f.fused_table())
         } else {

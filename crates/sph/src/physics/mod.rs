@@ -11,6 +11,7 @@ pub mod heat;
 pub mod multiphase;
 pub mod surface;
 pub mod tait;
+pub mod wetting;
 
 /// The pair styles of the reference (reference-physics.md §3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -21,8 +22,14 @@ pub enum StyleKind {
     RhoSumMultiphase,
     /// `sph/colorgradient N`: α-weighted colour gradient (quintic).
     ColorGradient,
-    /// `sph/surfacetension`: divergence of the surface stress (quintic; Hu & Adams 2006).
+    /// `sph/surfacetension`: divergence of the surface stress (quintic; Hu & Adams 2006), with
+    /// the corrected per-interface tangential stress of [`wetting`] (Young-consistent walls).
     SurfaceTension,
+    /// `sph/surfacetension/reference` (script: `sph/surfacetension reference`): the
+    /// reference's stress `|c|(I/d − nn)` of the summed colour gradient, exactly.
+    SurfaceTensionReference,
+    /// `sph/contactangle`: wall tensions from a prescribed contact angle (see [`wetting`]).
+    ContactAngle,
     /// `sph/taitwater`: Tait EOS + Monaghan artificial viscosity (Lucy).
     TaitWater,
     /// `sph/taitwater/morris`: Tait EOS + Morris (1997) laminar viscosity (Lucy).
@@ -43,11 +50,13 @@ pub enum StyleKind {
 
 impl StyleKind {
     /// Every style, for name look-up.
-    pub const ALL: [StyleKind; 12] = [
+    pub const ALL: [StyleKind; 14] = [
         StyleKind::RhoSum,
         StyleKind::RhoSumMultiphase,
         StyleKind::ColorGradient,
         StyleKind::SurfaceTension,
+        StyleKind::SurfaceTensionReference,
+        StyleKind::ContactAngle,
         StyleKind::TaitWater,
         StyleKind::TaitWaterMorris,
         StyleKind::TaitWaterMultiphase,
@@ -65,6 +74,8 @@ impl StyleKind {
             StyleKind::RhoSumMultiphase => "sph/rhosum/multiphase",
             StyleKind::ColorGradient => "sph/colorgradient",
             StyleKind::SurfaceTension => "sph/surfacetension",
+            StyleKind::SurfaceTensionReference => "sph/surfacetension/reference",
+            StyleKind::ContactAngle => "sph/contactangle",
             StyleKind::TaitWater => "sph/taitwater",
             StyleKind::TaitWaterMorris => "sph/taitwater/morris",
             StyleKind::TaitWaterMultiphase => "sph/taitwater/multiphase",
@@ -92,7 +103,11 @@ impl StyleKind {
     /// The number words of its `pair_coeff` line after the two types, and their names.
     pub fn coeff_names(self) -> &'static [&'static str] {
         match self {
-            StyleKind::RhoSum | StyleKind::RhoSumMultiphase | StyleKind::SurfaceTension => &["h"],
+            StyleKind::RhoSum
+            | StyleKind::RhoSumMultiphase
+            | StyleKind::SurfaceTension
+            | StyleKind::SurfaceTensionReference => &["h"],
+            StyleKind::ContactAngle => &["theta", "against"],
             StyleKind::ColorGradient => &["h", "alpha"],
             StyleKind::TaitWater => &["rho0", "c0", "alpha", "h"],
             StyleKind::TaitWaterMorris => &["rho0", "c0", "mu", "h"],

@@ -1,0 +1,157 @@
+//! Droplet on a wall (the lecture's contact_angle case): contact angle against Young's law.
+//!
+//! `cargo run --release -p sph --example wetting_scan -- [key=value ...]` with
+//! `nx=60 t=0.5 gd=1 gw=1 dw=0.5` (pair tensions) or `theta=60` (angle as input),
+//! `form=corr|ref|iso|split|pi|rigid` (corrected stress, the reference's
+//! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
+//! isotropic part only / per-interface only / per-interface + full isotropic / per-interface +
+//! rigid walls with I/d / everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`.
+//! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
+//! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
+//! means over the second half of the run.
+use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
+use sph::cases::{self, WallModel, WettingCase};
+use sph::*;
+
+fn main() {
+    let mut kv = std::collections::HashMap::new();
+    for a in std::env::args().skip(1) {
+        if let Some((k, v)) = a.split_once('=') {
+            kv.insert(k.to_string(), v.to_string());
+        }
+    }
+    let num = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().unwrap()).unwrap_or(d);
+    let nx = num("nx", 60.0) as usize;
+    let t_end = num("t", 0.5);
+    let samples = num("samples", 20.0) as usize;
+    let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());
+    let gd = num("gd", 1.0);
+    let (wall, young) = if let Some(theta) = kv.get("theta") {
+        let theta: f64 = theta.parse().unwrap();
+        (WallModel::Angle { theta, gd }, theta)
+    } else {
+        let (gw, dw) = (num("gw", 1.0), num("dw", 0.5));
+        let young = physics::wetting::young_angle_deg(gd, gw, dw);
+        (WallModel::Tensions { gd, gw, dw }, young)
+    };
+    let case = WettingCase {
+        wall,
+        reference: form == "ref",
+        gravity: num("g", 0.0),
+        radius: num("r", 0.1875),
+        c0: num("c", 10.0),
+    };
+    let (mut sim, ylo) = cases::wetting(nx, &case);
+    let custom = |per_interface, full_isotropic, rigid_walls| StressForm {
+        per_interface,
+        full_isotropic,
+        rigid_walls,
+        hold_wall_density: false,
+    };
+    let f = match form.as_str() {
+        "iso" => Some(custom(false, true, false)),
+        "split" => Some(custom(true, false, false)),
+        "pi" => Some(custom(true, true, false)),
+        "rigid" => Some(custom(true, false, true)),
+        "summed" => Some(custom(true, true, true)),
+        "corr" | "ref" => None,
+        f => panic!("unknown form {f}"),
+    };
+    if let Some(f) = f {
+        sim.forcefield.as_mut().unwrap().set_stress_form(f);
+    }
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let n_steps = (t_end / sim.dt).round() as u64;
+    let per = (n_steps / samples as u64).max(1);
+    println!(
+        "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps}",
+        case.gravity, case.c0, sim.dt
+    );
+    println!("    t   fit°    cap°   u_max   u_rms  rho_g,min(CL) rho_min(all)");
+    let mut done = 0;
+    let mut late: Vec<[f64; 5]> = Vec::new();
+    let t0 = std::time::Instant::now();
+    let mut first = true;
+    while done < n_steps {
+        let k = per.min(n_steps - done);
+        if first {
+            sim.run(k, &mut NoHooks).unwrap();
+            first = false;
+        } else {
+            for _ in 0..k {
+                sim.step(&mut NoHooks).unwrap();
+            }
+        }
+        done += k;
+        let p = &sim.particles;
+        let n = p.n_local();
+        let xs: Vec<f64> = p.x[..n].iter().map(|x| x.x).collect();
+        let ys: Vec<f64> = p.x[..n].iter().map(|x| x.y).collect();
+        let mut params = ContactAngleParams::new(2u32, dx, WallSurface::Height(ylo));
+        params.wall_type = Some(3);
+        let ca = contact_angle(&xs, &ys, &p.kind[..n], &params);
+        let fluid: Vec<usize> = (0..n).filter(|&i| p.kind[i] != 3).collect();
+        let imax = fluid
+            .iter()
+            .copied()
+            .max_by(|&a, &b| p.v[a].length().total_cmp(&p.v[b].length()))
+            .unwrap();
+        let umax = p.v[imax].length();
+        let where_max = format!(
+            "type {} at ({:.3}, {:.3} above wall)",
+            p.kind[imax],
+            p.x[imax].x,
+            p.x[imax].y - ylo
+        );
+        let urms = (fluid.iter().map(|&i| p.v[i].length_squared()).sum::<f64>()
+            / fluid.len() as f64)
+            .sqrt();
+        let rho_min = fluid
+            .iter()
+            .map(|&i| p.rho[i])
+            .fold(f64::INFINITY, f64::min);
+        let (fit, cap, rho_cl) = match ca {
+            Ok(ca) => {
+                let dy = ca.wall_y - ca.center[1];
+                let half = (ca.radius * ca.radius - dy * dy).max(0.0).sqrt();
+                let cls = [ca.center[0] - half, ca.center[0] + half];
+                let rho_cl = (0..n)
+                    .filter(|&i| p.kind[i] == 1)
+                    .filter(|&i| {
+                        let x = p.x[i];
+                        x.y - ylo < 2.0 * h && cls.iter().any(|c| (x.x - c).abs() < 2.0 * h)
+                    })
+                    .map(|i| p.rho[i])
+                    .fold(f64::INFINITY, f64::min);
+                (ca.theta_fit_deg, ca.theta_cap_deg, rho_cl)
+            }
+            Err(e) => {
+                println!("   (no angle: {e})");
+                (f64::NAN, f64::NAN, f64::NAN)
+            }
+        };
+        println!(
+            "{:6.3} {fit:6.2} {cap:6.2} {umax:7.4} {urms:7.4} {rho_cl:8.4} {rho_min:8.4}  u_max: {where_max}",
+            sim.time
+        );
+        if sim.time >= 0.5 * t_end - 1e-12 {
+            late.push([fit, cap, umax, urms, rho_cl]);
+        }
+    }
+    let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
+    let mx = |k: usize| late.iter().map(|r| r[k]).fold(0.0, f64::max);
+    println!(
+        "RESULT nx={nx} form={form} young={young:.2} fit={:.2} cap={:.2} err_fit={:+.2} \
+         u_max={:.4} (peak {:.4}) u_rms={:.4} Ca={:.2e} rho_g_cl={:.3} wall_s={:.0}",
+        m(0),
+        m(1),
+        m(0) - young,
+        m(2),
+        mx(2),
+        m(3),
+        0.05 * m(2) / gd,
+        m(4),
+        t0.elapsed().as_secs_f64()
+    );
+}

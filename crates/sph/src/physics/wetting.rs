@@ -1,0 +1,197 @@
+//! Wetting: the surface stress of the pair-tension model, corrected so that a droplet on a
+//! wall of particles meets it at Young's angle, and the contact angle as an input.
+//! Diagnosis, experiments and script syntax: docs/wetting.md.
+//!
+//! # The reference's stress (Hu & Adams 2006, eqs. 25–27, `sph/surfacetension/reference`)
+//!
+//! One α-weighted colour gradient per particle, `c_i = Σ_b α_ab g_ib` (a = type of i, b every
+//! other type), and `Π_i = |c_i| (I/d − n n)`, `n = c/|c|`. Two defects (docs/wetting.md):
+//!
+//! 1. **The isotropic part I/d.** Across a flat interface the normal stress of `|g|(I/d − nn)`
+//!    is `−(1 − 1/d)|g|`, which the fluid balances by a pressure dip of `α (1 − 1/d)|g|` inside
+//!    every interface layer (`|g| ~ 1/h`: the dip grows as the resolution is refined, and at a
+//!    fixed sound speed it is a density dip `α(1−1/d)|g|/c²`, 0.24 near the contact line at
+//!    nx = 121). Between two fluids the dip does not change the tension (the pressure carries
+//!    the missing tangential stress), but half of a wall–fluid layer lies in the rigid wall,
+//!    whose particles do not build that pressure: there only `α/d` of the tension is carried
+//!    tangentially, so the wall pulls the contact line with a fraction of `α_gw − α_dw`.
+//! 2. **One vector for several interfaces.** Near the contact line a particle sees two other
+//!    phases; `|α_1 g_1 + α_2 g_2| < α_1|g_1| + α_2|g_2|` and the stress of the sum is not the
+//!    sum of the interfaces' stresses, so the triple region carries a tension that belongs to
+//!    no interface.
+//!
+//! # The corrected stress (`sph/surfacetension`, the default)
+//!
+//! Each interface on its own, with the tangential projector (Lafaurie et al. 1994; the
+//! continuum surface stress of Brackbill et al. 1992, whose divergence is `−α κ n |∇C|`):
+//!
+//! `Π_i = Σ_{b ≠ a} α_ab |g_ib| (I − n_ib n_ib)`,  `g_ib = Σ_{j ∈ b} (σ_i/σ_j²) (−∂W/∂r) e_ij`,
+//!
+//! with `g_ib` the Hu & Adams (2006, eq. 23) gradient of the colour of phase b seen from i.
+//! A flat interface then has no normal stress (no pressure dip) and carries its full tension
+//! α tangentially on both of its sides — in the wall as in the fluid — and the interfaces
+//! add like the surface energies of Young's balance. The force is unchanged:
+//! `f_i = Σ_j (V_i² Π_i + V_j² Π_j)·∇_i W_ij` (pairwise antisymmetric).
+//!
+//! # The contact angle as an input (`sph/contactangle`)
+//!
+//! For a rigid wall only `α_gw − α_dw` enters Young's balance (the wall–fluid tensions do
+//! work only when the contact line moves). Given θ (through phase d, against phase g, on wall
+//! w) and `α_gd`, the wall tensions are set to `α_dw = α_gd (1 − cos θ)/2`,
+//! `α_gw = α_gd (1 + cos θ)/2`: non-negative for every θ, difference `α_gd cos θ`.
+
+use super::surface::Sym3;
+use glam::DVec3;
+
+/// How `sph/surfacetension` builds the stress of a particle from its neighbours' colours.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StressForm {
+    /// One stress per interface, summed (true), or the stress of the single α-weighted
+    /// colour gradient (false, the reference).
+    pub per_interface: bool,
+    /// Isotropic part `|g| I` (true: `|g|(I − nn)`, purely tangential) or `|g| I/d` (false,
+    /// the reference).
+    pub full_isotropic: bool,
+    /// Rigid walls (types held by `fix setforce 0 0 0`) take no part in the surface-stress
+    /// force; the fluid particles next to a wall carry its wall–fluid tension in full
+    /// (weight [`WALL_WEIGHT`]) (true), or walls are an ordinary phase (false, the reference).
+    /// Needs `per_interface`.
+    pub rigid_walls: bool,
+    /// Rigid walls keep the reference density ρ₀ of their type instead of the kernel sum
+    /// (which picks up every disturbance of the fluid next to them and turns it, through the
+    /// wall's pressure, into a force along the wall) (true), or are summed like a fluid
+    /// (false, the reference).
+    pub hold_wall_density: bool,
+}
+
+/// Weight of a wall–fluid interface in a fluid particle's stress when walls are rigid: the
+/// fluid side of a flat wall layer holds half of `∫|∇C| dy = 1` (0.5004 for the quintic with
+/// h = 3dx on a square lattice, test `fluid_side_of_a_wall_layer_is_half`), the wall side
+/// the other half, which a rigid wall cannot transmit.
+pub const WALL_WEIGHT: f64 = 2.0;
+
+impl StressForm {
+    /// The reference's stress `|c|(I/d − nn)` of the summed colour gradient.
+    pub const REFERENCE: StressForm = StressForm {
+        per_interface: false,
+        full_isotropic: false,
+        rigid_walls: false,
+        hold_wall_density: false,
+    };
+    /// The corrected stress `Σ_b α_ab |g_b|(I − n_b n_b)` (default).
+    pub const CORRECTED: StressForm = StressForm {
+        per_interface: true,
+        full_isotropic: true,
+        rigid_walls: true,
+        hold_wall_density: true,
+    };
+}
+
+/// Largest number of types the per-interface stress supports (one accumulator per type).
+pub const MAX_TYPES: usize = 16;
+
+/// `|g| (β I − n n)`, `n = g/|g|`, β = 1 (`full`) or 1/d, in dimension `dim` (zz = 0 in 2-D);
+/// 0 when `|g| ≤ 1e−12`.
+#[inline]
+pub fn stress_of(g: DVec3, dim: usize, full: bool) -> Sym3 {
+    let n2 = g.length_squared();
+    let n = n2.sqrt();
+    if n <= 1e-12 {
+        return Sym3::default();
+    }
+    let iso = if full { n2 } else { n2 / dim as f64 };
+    let inv = 1.0 / n;
+    let zz = if dim == 3 { iso - g.z * g.z } else { 0.0 };
+    Sym3([
+        inv * (iso - g.x * g.x),
+        inv * (iso - g.y * g.y),
+        inv * zz,
+        -inv * g.x * g.y,
+        -inv * g.x * g.z,
+        -inv * g.y * g.z,
+    ])
+}
+
+/// The per-interface stress `Σ_b α_b stress_of(g_b)` from the per-type colour gradients `g`
+/// (indexed by type) and the (weighted) tensions `alpha` of the particle's type against each type.
+#[inline]
+pub fn interface_stress(g: &[DVec3], alpha: impl Fn(usize) -> f64, dim: usize, full: bool) -> Sym3 {
+    let mut t = Sym3::default();
+    for (b, &gb) in g.iter().enumerate() {
+        let a = alpha(b);
+        if a != 0.0 && gb != DVec3::ZERO {
+            t = Sym3::combine(1.0, &t, a, &stress_of(gb, dim, full));
+        }
+    }
+    t
+}
+
+/// The wall tensions `(α_dw, α_gw)` that make phase d meet the wall at `theta_deg` (through d)
+/// against phase g with interface tension `alpha_gd`: Young's `cos θ = (α_gw − α_dw)/α_gd`,
+/// split symmetrically so that both are non-negative.
+pub fn wall_tensions(theta_deg: f64, alpha_gd: f64) -> (f64, f64) {
+    let c = theta_deg.to_radians().cos();
+    (0.5 * alpha_gd * (1.0 - c), 0.5 * alpha_gd * (1.0 + c))
+}
+
+/// Young's angle in degrees (through phase d): `acos((α_gw − α_dw)/α_gd)`, clamped to
+/// [0°, 180°] (complete wetting or drying outside).
+pub fn young_angle_deg(alpha_gd: f64, alpha_gw: f64, alpha_dw: f64) -> f64 {
+    ((alpha_gw - alpha_dw) / alpha_gd)
+        .clamp(-1.0, 1.0)
+        .acos()
+        .to_degrees()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::surface;
+
+    #[test]
+    fn reference_form_is_hu_adams_stress() {
+        let c = DVec3::new(0.3, -1.2, 0.7);
+        for dim in [2, 3] {
+            let a = stress_of(c, dim, false);
+            let b = surface::stress(
+                if dim == 2 {
+                    DVec3::new(c.x, c.y, 0.0)
+                } else {
+                    c
+                },
+                dim,
+            );
+            let a = if dim == 2 {
+                stress_of(DVec3::new(c.x, c.y, 0.0), dim, false)
+            } else {
+                a
+            };
+            for k in 0..6 {
+                assert!((a.0[k] - b.0[k]).abs() < 1e-14);
+            }
+        }
+    }
+
+    /// The corrected stress of a flat interface is purely tangential with trace (d−1)|g|:
+    /// no normal stress, so no pressure dip.
+    #[test]
+    fn full_form_is_tangential() {
+        let g = DVec3::new(0.0, 2.0, 0.0);
+        let t = stress_of(g, 2, true);
+        assert_eq!(t.mul(DVec3::Y), DVec3::ZERO);
+        assert!((t.mul(DVec3::X).x - 2.0).abs() < 1e-15);
+        let t3 = stress_of(g, 3, true);
+        assert!((t3.0[0] + t3.0[1] + t3.0[2] - 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wall_tensions_reproduce_young() {
+        for theta in [20.0, 60.0, 90.0, 120.0, 160.0] {
+            let (dw, gw) = wall_tensions(theta, 2.0);
+            assert!(dw >= 0.0 && gw >= 0.0);
+            assert!((young_angle_deg(2.0, gw, dw) - theta).abs() < 1e-9);
+        }
+        assert!((young_angle_deg(1.0, 1.0, 0.5) - 60.0).abs() < 1e-12);
+        assert!((young_angle_deg(1.0, 1.0, 1.5) - 120.0).abs() < 1e-12);
+    }
+}
