@@ -140,11 +140,16 @@ fn main() {
         }
     }
     let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
+    let sd = |k: usize| {
+        let mean = m(k);
+        (late.iter().map(|r| (r[k] - mean).powi(2)).sum::<f64>() / late.len() as f64).sqrt()
+    };
     let mx = |k: usize| late.iter().map(|r| r[k]).fold(0.0, f64::max);
     println!(
-        "RESULT nx={nx} form={form} young={young:.2} fit={:.2} cap={:.2} err_fit={:+.2} \
+        "RESULT nx={nx} form={form} young={young:.2} fit={:.2}±{:.2} cap={:.2} err_fit={:+.2} \
          u_max={:.4} (peak {:.4}) u_rms={:.4} Ca={:.2e} rho_g_cl={:.3} wall_s={:.0}",
         m(0),
+        sd(0),
         m(1),
         m(0) - young,
         m(2),

@@ -1,129 +1,144 @@
 //! The passes of the corrected surface stress ([`crate::physics::wetting`]): one gather over
 //! neighbours per owned particle that sums the colour gradient of each other phase
-//! separately and builds `Π_i = Σ_b α_ab |g_ib| (I − n n)`, then copies Π to the ghosts.
-//! One version for the general passes ([`crate::forcefield`]) and one for the fused rows
-//! ([`crate::fused`]); they agree to round-off. They replace the stress that `prepare` /
-//! `fused::stresses` computed from the single colour vector when the force field's
-//! [`StressForm`] is not the reference's.
+//! separately and builds `Π_i = Σ_b α_ab |g_ib| (I − n n)` (rigid walls excluded), and the
+//! contact-line force of the rigid-wall model; Π is then copied to the ghosts. One version
+//! for the general passes ([`crate::forcefield`]) and one for the fused rows
+//! ([`crate::fused`]); both call the same per-particle function, so they agree to round-off.
+//! They replace the stress that `prepare` / `fused::stresses` computed from the single
+//! colour vector when the force field's [`StressForm`] is not the reference's.
 
 use crate::forcefield::{ForceField, Scratch};
 use crate::fused::{FusedPair, FusedScratch};
 use crate::kernel::Kernel;
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
-use crate::physics::colour;
 use crate::physics::surface::Sym3;
-use crate::physics::wetting::{interface_stress, stress_of, StressForm, MAX_TYPES, WALL_WEIGHT};
+use crate::physics::wetting::{interface_stress, stress_of, StressForm, MAX_TYPES};
 use glam::DVec3;
 use rayon::prelude::*;
 
-const CHUNK: usize = 256;
-
-/// Per particle: the wall-layer tension density `φ = w Σ_{walls} α_aw |g_w|` and the unit
-/// wall normal `n_w` (from the wall colour gradient), for the wall-tension force.
+/// The contact-line force of the rigid-wall model on each owned particle (0 away from walls).
 #[derive(Clone, Debug, Default)]
 pub struct WallScratch {
-    /// φ (0 away from walls).
-    pub phi: Vec<f64>,
-    /// Unit wall normal (0 away from walls).
-    pub normal: Vec<DVec3>,
+    /// Force to add after the force pass.
+    pub force: Vec<DVec3>,
 }
 
-impl WallScratch {
-    fn resize(&mut self, n: usize) {
-        self.phi.resize(n, 0.0);
-        self.normal.resize(n, DVec3::ZERO);
-    }
-
-    fn copy_to_ghosts(&mut self, n: usize, src: &[u32]) {
-        for (k, &s) in src.iter().enumerate() {
-            self.phi[n + k] = self.phi[s as usize];
-            self.normal[n + k] = self.normal[s as usize];
-        }
-    }
+/// Read-only inputs of the per-particle function.
+struct Ctx<'a> {
+    x: &'a [DVec3],
+    mass: &'a [f64],
+    rho: &'a [f64],
+    kind: &'a [u32],
+    rigid: &'a [bool],
+    form: StressForm,
+    dim: usize,
+    nt1: usize,
 }
 
-/// φ and n_w of a particle from its per-type colour gradients (rigid types only).
-#[inline]
-fn wall_layer(
-    g: &[DVec3],
-    alpha: impl Fn(usize) -> f64,
-    rigid: &[bool],
-    walls: bool,
-) -> (f64, DVec3) {
+/// Stress and wall force of owned particle `i` (physics::wetting, "rigid walls").
+/// `pairs()` yields `(j, F_ij)` for the neighbours within the colour cutoff with a non-zero
+/// α, or all of them when walls are rigid (the wall normal, the distance from the wall and
+/// the gradient correction need every neighbour); `alpha(a, b)` and `h(a, b)` are the
+/// colour-gradient tension and cutoff of a type pair.
+fn particle<I: Iterator<Item = (usize, f64)>>(
+    c: &Ctx,
+    i: usize,
+    alpha: impl Fn(usize, usize) -> f64,
+    h: impl Fn(usize, usize) -> f64,
+    pairs: impl Fn() -> I,
+) -> (Sym3, DVec3) {
+    let ti = c.kind[i] as usize;
+    let walls = c.form.rigid_walls;
+    if walls && c.rigid[ti] {
+        return (Sym3::default(), DVec3::ZERO);
+    }
+    let xi = c.x[i];
+    let vol_i = c.mass[i] / c.rho[i];
+    let mut g = [DVec3::ZERO; MAX_TYPES];
+    for (j, f) in pairs() {
+        // unit colour gradient of phase t_j seen from i (Hu & Adams 2006, eq. 23):
+        // σ_i/σ_j² (−F) r_ij with σ_i/σ_j² = V_j²/V_i
+        let vj = c.mass[j] / c.rho[j];
+        g[c.kind[j] as usize] += (-vj * vj / vol_i * f) * (xi - c.x[j]);
+    }
+    let g = &g[..c.nt1];
+    // Π_i = Σ_b α_ab |g_b| (I − n_b n_b), rigid walls left out
+    let stress = interface_stress(
+        g,
+        |b| {
+            if walls && c.rigid[b] {
+                0.0
+            } else {
+                alpha(ti, b)
+            }
+        },
+        c.dim,
+        c.form.full_isotropic,
+    );
     if !walls {
-        return (0.0, DVec3::ZERO);
+        return (stress, DVec3::ZERO);
     }
-    let mut phi = 0.0;
-    let mut gw = DVec3::ZERO;
+    // the wall with the strongest colour gradient, and its unit normal (into the fluid)
+    let Some(w) = (0..c.nt1)
+        .filter(|&b| c.rigid[b] && g[b] != DVec3::ZERO)
+        .max_by(|&a, &b| g[a].length_squared().total_cmp(&g[b].length_squared()))
+    else {
+        return (stress, DVec3::ZERO);
+    };
+    let nw = g[w].normalize();
+    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
+    // so the divergence next to the wall sees a full kernel), but a rigid wall pushes only
+    // along its normal: the tangential part of that reaction is dropped.
+    let mut mirror = DVec3::ZERO;
+    // distance from the wall surface: smallest n_w·(x_i − x_j) − s_j/2 over its particles
+    let mut dist = f64::INFINITY;
+    // L = Σ_{j fluid} (V_j²/V_i)(−F) r_ij⊗r_ij (= I for a full kernel; Bonet & Lok 1999)
+    let mut l = glam::DMat3::ZERO;
+    for (j, f) in pairs() {
+        let d = xi - c.x[j];
+        let vj = c.mass[j] / c.rho[j];
+        let tj = c.kind[j] as usize;
+        if c.rigid[tj] {
+            mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
+            if tj == w {
+                let spacing = vj.powf(1.0 / c.dim as f64);
+                dist = dist.min(nw.dot(d) - 0.5 * spacing);
+            }
+        } else {
+            let k = -vj * vj / vol_i * f;
+            l += glam::DMat3::from_cols(k * d.x * d, k * d.y * d, k * d.z * d);
+        }
+    }
+    let mirror = nw * nw.dot(mirror);
+    // (2) The contact-line force: the jump of the wall tensions across the contact line,
+    // spread over the fluid interfaces' layer within h of the wall:
+    // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(h/2), χ = (1 − d/h)₊, ∫χ dd = h/2,
+    // with the gradient corrected for the kernel the wall cuts off (each side of a fluid
+    // interface holds half of ∫|∇C| = 1, so both sides together carry α_bw − α_aw).
+    let hw = h(ti, w);
+    let chi = (1.0 - dist.max(0.0) / hw).max(0.0);
+    if chi == 0.0 {
+        return (stress, mirror);
+    }
+    if c.dim == 2 {
+        l.z_axis = DVec3::Z;
+    }
+    if l.determinant() <= 1e-6 {
+        return (stress, mirror);
+    }
+    let l_inv = l.inverse();
+    let alpha_aw = alpha(ti, w);
+    let mut f = DVec3::ZERO;
     for (b, &gb) in g.iter().enumerate() {
-        if rigid[b] {
-            phi += WALL_WEIGHT * alpha(b) * gb.length();
-            gw += gb;
+        if c.rigid[b] || b == ti || gb == DVec3::ZERO || alpha(ti, b) == 0.0 {
+            continue;
         }
+        let gc = l_inv * gb;
+        let tangential = gc - gc.dot(nw) * nw;
+        f -= (alpha(b, w) - alpha_aw) * tangential;
     }
-    (phi, gw.normalize_or_zero())
-}
-
-/// The wall-tension force on owned fluid particles next to a rigid wall, added to f:
-/// `f_i += V_i (I − n_w n_w)·L_i⁻¹ Σ_j V_j (φ_j − φ_i) ∇_i W_ij` over fluid neighbours j, with
-/// the gradient correction `L_i = −Σ_j V_j F_ij r_ij⊗r_ij` (the kernel is cut by the wall) — the
-/// tangential divergence of the wall layers' tension `φ (I − n_w n_w)`, which is zero along
-/// a uniform wall and integrates to `α_gw − α_dw` across a contact line.
-pub fn wall_force(ff: &ForceField, p: &mut Particles, nl: &NeighborList, ws: &WallScratch) {
-    let form = ff.stress_form();
-    if !form.rigid_walls || !form.per_interface || !ff.has_surface() {
-        return;
-    }
-    let rigid = ff.rigid_types();
-    if !rigid.iter().any(|&r| r) {
-        return;
-    }
-    let n = p.n_local();
-    let dim = ff.dim();
-    let kernel = Kernel::Quintic.in_dim(dim);
-    let (x, mass, kind, rho) = (&p.x, &p.mass, &p.kind, &p.rho);
-    p.f[..n].par_iter_mut().enumerate().for_each(|(i, f)| {
-        let nw = ws.normal[i];
-        let ti = kind[i];
-        if nw == DVec3::ZERO || rigid[ti as usize] {
-            return;
-        }
-        let (xi, phi_i) = (x[i], ws.phi[i]);
-        let mut b = DVec3::ZERO;
-        // L = −Σ_j V_j F d⊗d: the truncated kernel's moment next to the wall
-        let mut l = glam::DMat3::ZERO;
-        for &j in nl.of(i) {
-            let j = j as usize;
-            let tj = kind[j];
-            if rigid[tj as usize] {
-                continue;
-            }
-            let Some((h, _)) = ff.pair(ti, tj).colour else {
-                continue;
-            };
-            let d = xi - x[j];
-            let r2 = d.length_squared();
-            if r2 >= h * h {
-                continue;
-            }
-            let fk = kernel.f(r2.sqrt(), h);
-            let vj = mass[j] / rho[j];
-            b += (vj * (ws.phi[j] - phi_i) * fk) * d;
-            let w = -vj * fk;
-            l += glam::DMat3::from_cols(w * d.x * d, w * d.y * d, w * d.z * d);
-        }
-        if dim == 2 {
-            l.z_axis = DVec3::Z;
-        }
-        if l.determinant().abs() < 1e-12 {
-            return;
-        }
-        // ∇φ corrected for the missing support (Bonet & Lok 1999): exact for linear φ
-        let grad = l.inverse() * b;
-        let tangential = grad - grad.dot(nw) * nw;
-        *f += (mass[i] / rho[i]) * tangential;
-    });
+    (stress, mirror + f * (chi / (0.5 * hw) * vol_i))
 }
 
 /// Copies the owned stresses to the ghosts (`src[k]` is the source of ghost `n + k`).
@@ -157,57 +172,47 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
         "per-interface stress: too many types"
     );
     let n = p.n_local();
-    let nt = ff.ntypes();
     let kernel = Kernel::Quintic.in_dim(dim);
-    let (x, mass, kind, rho) = (&p.x, &p.mass, &p.kind, &p.rho);
-    let (walls, rigid) = (form.rigid_walls, ff.rigid_types());
-    let weight = |b: usize| if walls && rigid[b] { 0.0 } else { 1.0 };
-    let alpha_of = |ti: u32, b: usize| ff.pair(ti, b as u32).colour.map_or(0.0, |c| c.1);
+    let ctx = Ctx {
+        x: &p.x,
+        mass: &p.mass,
+        rho: &p.rho,
+        kind: &p.kind,
+        rigid: ff.rigid_types(),
+        form,
+        dim,
+        nt1: ff.ntypes() + 1,
+    };
+    let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
+
     s.stress.resize(p.n_total(), Sym3::default());
-    s.wall.resize(p.n_total());
+    s.wall.force.resize(n, DVec3::ZERO);
     s.stress[..n]
-        .par_chunks_mut(CHUNK)
-        .zip(s.wall.phi[..n].par_chunks_mut(CHUNK))
-        .zip(s.wall.normal[..n].par_chunks_mut(CHUNK))
+        .par_iter_mut()
+        .zip(s.wall.force[..n].par_iter_mut())
         .enumerate()
-        .for_each(|(c, ((out, phi), normal))| {
-            for (k, o) in out.iter_mut().enumerate() {
-                let i = c * CHUNK + k;
-                let ti = kind[i];
-                let xi = x[i];
-                let sigma_i = rho[i] / mass[i];
-                let mut g = [DVec3::ZERO; MAX_TYPES];
-                for &j in nl.of(i) {
+        .for_each(|(i, (o, wf))| {
+            let ti = p.kind[i] as usize;
+            let xi = p.x[i];
+            let pairs = || {
+                nl.of(i).iter().filter_map(move |&j| {
                     let j = j as usize;
-                    let tj = kind[j];
-                    let Some((h, alpha)) = ff.pair(ti, tj).colour else {
-                        continue;
-                    };
-                    let d = xi - x[j];
-                    let r2 = d.length_squared();
-                    if r2 >= h * h || alpha == 0.0 {
-                        continue;
-                    }
-                    let f = kernel.f(r2.sqrt(), h);
-                    let sigma_j = rho[j] / mass[j];
-                    // unit colour gradient of phase tj seen from i (Hu & Adams 2006, eq. 23)
-                    g[tj as usize] += colour::pair_factor(1.0, sigma_i, sigma_j, f) * d;
-                }
-                (phi[k], normal[k]) = wall_layer(&g[..=nt], |b| alpha_of(ti, b), rigid, walls);
-                if walls && rigid[ti as usize] {
-                    *o = Sym3::default();
-                    continue;
-                }
-                *o = interface_stress(
-                    &g[..=nt],
-                    |b| weight(b) * alpha_of(ti, b),
-                    dim,
-                    form.full_isotropic,
-                );
-            }
+                    let tj = p.kind[j] as usize;
+                    let (h, alpha) = colour(ti, tj)?;
+                    let r2 = (xi - p.x[j]).length_squared();
+                    let wanted = alpha != 0.0 || form.rigid_walls;
+                    (r2 < h * h && wanted).then(|| (j, kernel.f(r2.sqrt(), h)))
+                })
+            };
+            (*o, *wf) = particle(
+                &ctx,
+                i,
+                |a, b| colour(a, b).map_or(0.0, |c| c.1),
+                |a, b| colour(a, b).map_or(0.0, |c| c.0),
+                pairs,
+            );
         });
     to_ghosts(&mut s.stress, n, src);
-    s.wall.copy_to_ghosts(n, src);
 }
 
 /// Fused passes: overwrite the stress of `fused::stresses` according to the form.
@@ -235,48 +240,59 @@ pub fn fused(
     );
     let n = p.n_local();
     let nt1 = ff.ntypes() + 1;
-    let (x, kind) = (&p.x, &p.kind);
-    let (rows_j, rows_f, vol, count) = (&s.j, &s.f, &s.vol, &s.count);
-    let (walls, rigid) = (form.rigid_walls, ff.rigid_types());
-    let weight = |b: usize| if walls && rigid[b] { 0.0 } else { 1.0 };
+    let ctx = Ctx {
+        x: &p.x,
+        mass: &p.mass,
+        rho: &p.rho,
+        kind: &p.kind,
+        rigid: ff.rigid_types(),
+        form,
+        dim,
+        nt1,
+    };
+    let (rows_j, rows_f, count) = (&s.j, &s.f, &s.count);
+
     s.stress.resize(p.n_total(), Sym3::default());
-    ws.resize(p.n_total());
+    ws.force.resize(n, DVec3::ZERO);
     s.stress[..n]
         .par_iter_mut()
-        .zip(ws.phi[..n].par_iter_mut())
-        .zip(ws.normal[..n].par_iter_mut())
+        .zip(ws.force[..n].par_iter_mut())
         .enumerate()
-        .for_each(|(i, ((o, phi), normal))| {
-            let ti = kind[i] as usize;
+        .for_each(|(i, (o, wf))| {
+            let ti = p.kind[i] as usize;
             let row = &table[ti * nt1..(ti + 1) * nt1];
             let start = nl.offsets[i] as usize;
-            let inv_vol_i = 1.0 / vol[i];
-            let xi = x[i];
-            let mut g = [DVec3::ZERO; MAX_TYPES];
-            for k in start..start + count[i] as usize {
-                let j = rows_j[k] as usize;
-                let tj = kind[j] as usize;
-                if row[tj].alpha == 0.0 {
-                    continue;
-                }
-                // σ_i/σ_j² = V_j²/V_i
-                let vj = vol[j];
-                g[tj] += (-vj * vj * inv_vol_i * rows_f[k]) * (xi - x[j]);
-            }
-            (*phi, *normal) = wall_layer(&g[..nt1], |b| row[b].alpha, rigid, walls);
-            if walls && rigid[ti] {
-                *o = Sym3::default();
-                return;
-            }
-            *o = interface_stress(
-                &g[..nt1],
-                |b| weight(b) * row[b].alpha,
-                dim,
-                form.full_isotropic,
+            let end = start + count[i] as usize;
+            let pairs = || {
+                (start..end).filter_map(move |k| {
+                    let j = rows_j[k] as usize;
+                    let tj = p.kind[j] as usize;
+                    let wanted = row[tj].alpha != 0.0 || form.rigid_walls;
+                    wanted.then(|| (j, rows_f[k]))
+                })
+            };
+            (*o, *wf) = particle(
+                &ctx,
+                i,
+                |a, b| table[a * nt1 + b].alpha,
+                |a, b| 1.0 / table[a * nt1 + b].inv_h,
+                pairs,
             );
         });
     to_ghosts(&mut s.stress, n, src);
-    ws.copy_to_ghosts(n, src);
+}
+
+/// Adds the contact-line force of the rigid-wall model (computed with the stress) to f.
+pub fn wall_force(ff: &ForceField, p: &mut Particles, _nl: &NeighborList, ws: &WallScratch) {
+    let form = ff.stress_form();
+    if !(form.rigid_walls && form.per_interface && ff.has_surface()) {
+        return;
+    }
+    let n = p.n_local().min(ws.force.len());
+    p.f[..n]
+        .par_iter_mut()
+        .zip(ws.force[..n].par_iter())
+        .for_each(|(f, w)| *f += *w);
 }
 
 /// Marks as rigid walls the types all of whose particles are held by `fix setforce 0 0 0`

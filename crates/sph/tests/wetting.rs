@@ -1,0 +1,178 @@
+//! Wetting against Young's law (docs/wetting.md): the lecture's droplet on a wall with the
+//! corrected pair-tension model, the contact angle as an input, the reference's stress
+//! behind its keyword, and the corrected terms equal in the fused and the general passes.
+//!
+//! Law: Young, `cos θ = (α_gw − α_dw)/α_gd`, θ through the droplet, measured by a circle fit
+//! to the droplet surface above the wall (meniscus-analysis `contact_angle`), averaged over
+//! the second half of the run. At nx = 40 (R/dx = 7.5, h = 3dx: the kernel spans 40 % of the
+//! radius) the full-resolution table of docs/wetting.md shows errors of a few degrees that
+//! shrink with resolution, so the tolerances here are those of nx = 40 (stated per test);
+//! the 2° target belongs to nx = 121 and is checked by the commands in docs/wetting.md.
+
+use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
+use sph::cases::{self, WallModel, WettingCase};
+use sph::*;
+
+/// Runs `case` at `nx` to `t_end` and returns the mean circle-fit angle over the second half
+/// (10 samples) and the largest fluid speed seen there.
+fn angle(nx: usize, case: &WettingCase, t_end: f64) -> (f64, f64) {
+    let (mut sim, ylo) = cases::wetting(nx, case);
+    let n = (t_end / sim.dt).round() as u64;
+    let samples = 20;
+    let per = n / samples;
+    sim.run(per, &mut NoHooks).unwrap();
+    let mut acc = Vec::new();
+    let mut umax: f64 = 0.0;
+    for k in 1..samples {
+        for _ in 0..per {
+            sim.step(&mut NoHooks).unwrap();
+        }
+        if k < samples / 2 {
+            continue;
+        }
+        let p = &sim.particles;
+        let m = p.n_local();
+        let xs: Vec<f64> = p.x[..m].iter().map(|x| x.x).collect();
+        let ys: Vec<f64> = p.x[..m].iter().map(|x| x.y).collect();
+        let mut params = ContactAngleParams::new(2u32, 1.0 / nx as f64, WallSurface::Height(ylo));
+        params.wall_type = Some(3);
+        acc.push(
+            contact_angle(&xs, &ys, &p.kind[..m], &params)
+                .unwrap()
+                .theta_fit_deg,
+        );
+        for i in 0..m {
+            if p.kind[i] != 3 {
+                umax = umax.max(p.v[i].length());
+            }
+        }
+    }
+    (acc.iter().sum::<f64>() / acc.len() as f64, umax)
+}
+
+fn tensions(gd: f64, gw: f64, dw: f64) -> WettingCase {
+    WettingCase {
+        wall: WallModel::Tensions { gd, gw, dw },
+        ..WettingCase::default()
+    }
+}
+
+/// Corrected pair tensions (default `sph/surfacetension`): three Young angles at nx = 40.
+#[test]
+fn pair_tensions_obey_young() {
+    const TOL: f64 = 5.0; // nx = 40; see the module doc
+    for (gw, dw) in [(1.0, 0.5), (1.0, 1.0), (1.0, 1.5)] {
+        let young = physics::wetting::young_angle_deg(1.0, gw, dw);
+        let (theta, umax) = angle(40, &tensions(1.0, gw, dw), 0.5);
+        println!("pair tensions α_gw = {gw}, α_dw = {dw}: Young {young:.1}°, measured {theta:.2}°, u_max {umax:.3}");
+        assert!((theta - young).abs() < TOL, "{theta} vs {young}");
+    }
+}
+
+/// The contact angle as an input (`sph/contactangle`): three angles at nx = 40.
+#[test]
+fn prescribed_angle_is_reached() {
+    const TOL: f64 = 5.0; // nx = 40; see the module doc
+    for theta in [45.0, 90.0, 135.0] {
+        let case = WettingCase {
+            wall: WallModel::Angle { theta, gd: 1.0 },
+            ..WettingCase::default()
+        };
+        let (got, umax) = angle(40, &case, 0.5);
+        println!("prescribed {theta}°: measured {got:.2}°, u_max {umax:.3}");
+        assert!((got - theta).abs() < TOL, "{got} vs {theta}");
+    }
+}
+
+/// The reference's stress (`sph/surfacetension/reference`) keeps the reference's miss: case 2
+/// (Young 60°) sits several degrees too high (the reference program gives 64.6° at nx = 60).
+#[test]
+fn reference_keyword_keeps_the_reference_miss() {
+    let case = WettingCase {
+        reference: true,
+        ..tensions(1.0, 1.0, 0.5)
+    };
+    let (theta, _) = angle(40, &case, 0.5);
+    println!("reference stress, case 2: {theta:.2}° (Young 60°)");
+    assert!(theta > 62.0, "{theta}");
+}
+
+/// The corrected stress, the rigid-wall terms and the held wall density give the same
+/// trajectory in the fused and in the general passes.
+#[test]
+fn corrected_wetting_fused_matches_general() {
+    let run = |fused: bool| {
+        let (mut sim, _) = cases::wetting(30, &tensions(1.0, 1.0, 0.5));
+        sim.fused_enabled = fused;
+        sim.run(60, &mut NoHooks).unwrap();
+        let p = &sim.particles;
+        let mut v: Vec<(u64, DVec3, f64)> = (0..p.n_local())
+            .map(|i| (p.id[i], p.x[i], p.rho[i]))
+            .collect();
+        v.sort_by_key(|t| t.0);
+        v
+    };
+    let (a, b) = (run(true), run(false));
+    let mut worst: f64 = 0.0;
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.0, y.0);
+        worst = worst.max((x.1 - y.1).length()).max((x.2 - y.2).abs());
+    }
+    println!("fused vs general (wetting): largest difference {worst:.2e}");
+    assert!(worst < 1e-9);
+}
+
+/// `sph/contactangle` sets the wall tensions from θ in any order of the pair_coeff lines, and
+/// rejects angles outside (0°, 180°) and a third type equal to the other two.
+#[test]
+fn contact_angle_coefficients() {
+    let styles = [
+        StyleEntry {
+            kind: StyleKind::ColorGradient,
+            every: 1,
+        },
+        StyleEntry {
+            kind: StyleKind::ContactAngle,
+            every: 0,
+        },
+    ];
+    let mut ff = ForceField::new(2, 3, &styles).unwrap();
+    let ca = Coeff::ContactAngle {
+        theta: 60.0,
+        against: 1,
+    };
+    ff.set_coeff(StyleKind::ContactAngle, 2, 3, ca).unwrap();
+    assert!(ff.pair(2, 3).colour.is_none(), "waits for α_gd");
+    ff.set_coeff(
+        StyleKind::ColorGradient,
+        1,
+        2,
+        Coeff::ColorGradient { h: 0.1, alpha: 2.0 },
+    )
+    .unwrap();
+    let (dw, gw) = (
+        ff.pair(2, 3).colour.unwrap().1,
+        ff.pair(1, 3).colour.unwrap().1,
+    );
+    assert!((physics::wetting::young_angle_deg(2.0, gw, dw) - 60.0).abs() < 1e-9);
+    for bad in [0.0, 180.0, -5.0] {
+        let c = Coeff::ContactAngle {
+            theta: bad,
+            against: 1,
+        };
+        assert!(ff.set_coeff(StyleKind::ContactAngle, 2, 3, c).is_err());
+    }
+    let c = Coeff::ContactAngle {
+        theta: 60.0,
+        against: 2,
+    };
+    assert!(ff.set_coeff(StyleKind::ContactAngle, 2, 3, c).is_err());
+    assert_eq!(
+        Coeff::from_numbers(StyleKind::ContactAngle, &[60.0, 1.0], None).unwrap(),
+        ca
+    );
+    assert_eq!(
+        StyleKind::from_name("sph/surfacetension/reference"),
+        Some(StyleKind::SurfaceTensionReference)
+    );
+}
