@@ -5,7 +5,8 @@
 //! `form=corr|ref|iso|split|pi|rigid` (corrected stress, the reference's
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
 //! isotropic part only / per-interface only / per-interface + full isotropic / per-interface +
-//! rigid walls with I/d / everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`.
+//! rigid walls with I/d / everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
+//! with tension A instead of the largest).
 //! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
 //! means over the second half of the run.
@@ -62,6 +63,16 @@ fn main() {
     }
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
+    if let Some(a) = kv.get("dtalpha") {
+        // the time step with another tension in the capillary limit (the reference's script
+        // uses α_gd and α_gw only)
+        let a: f64 = a.parse().unwrap();
+        sim.dt = timestep::min_of(&[
+            timestep::viscous(dx, 1.0, 0.05),
+            timestep::capillary(dx, 1.0, a),
+            timestep::acoustic(dx, case.c0),
+        ]);
+    }
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples as u64).max(1);
     println!(

@@ -92,7 +92,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     // along its normal: the tangential part of that reaction is dropped.
     let mut mirror = DVec3::ZERO;
     // distance from the wall surface: smallest n_w·(x_i − x_j) − s_j/2 over its particles
-    let mut dist = f64::INFINITY;
+    let (mut dist, mut spacing) = (f64::INFINITY, 0.0);
     // L = Σ_{j fluid} (V_j²/V_i)(−F) r_ij⊗r_ij (= I for a full kernel; Bonet & Lok 1999)
     let mut l = glam::DMat3::ZERO;
     for (j, f) in pairs() {
@@ -102,8 +102,11 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         if c.rigid[tj] {
             mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
             if tj == w {
-                let spacing = vj.powf(1.0 / c.dim as f64);
-                dist = dist.min(nw.dot(d) - 0.5 * spacing);
+                let s = vj.powf(1.0 / c.dim as f64);
+                let dj = nw.dot(d) - 0.5 * s;
+                if dj < dist {
+                    (dist, spacing) = (dj, s);
+                }
             }
         } else {
             let k = -vj * vj / vol_i * f;
@@ -113,12 +116,14 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     let mirror = nw * nw.dot(mirror);
     // (2) The contact-line force: the jump of the wall tensions across the contact line,
     // spread over the fluid interfaces' layer within h of the wall:
-    // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(h/2), χ = (1 − d/h)₊, ∫χ dd = h/2,
+    // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(D/2), χ = (1 − d/D)₊, ∫χ dd = D/2,
     // with the gradient corrected for the kernel the wall cuts off (each side of a fluid
     // interface holds half of ∫|∇C| = 1, so both sides together carry α_bw − α_aw).
-    let hw = h(ti, w);
-    let chi = (1.0 - dist.max(0.0) / hw).max(0.0);
-    if chi == 0.0 {
+    // band depth D = h − s: every particle closer than D sees wall particles, and on a
+    // lattice the kink of χ falls between two rows, so the rows' midpoint sum of χ is D/2
+    let depth = h(ti, w) - spacing;
+    let chi = (1.0 - dist.max(0.0) / depth).max(0.0);
+    if chi == 0.0 || depth <= 0.0 {
         return (stress, mirror);
     }
     if c.dim == 2 {
@@ -138,7 +143,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         let tangential = gc - gc.dot(nw) * nw;
         f -= (alpha(b, w) - alpha_aw) * tangential;
     }
-    (stress, mirror + f * (chi / (0.5 * hw) * vol_i))
+    (stress, mirror + f * (chi / (0.5 * depth) * vol_i))
 }
 
 /// Copies the owned stresses to the ghosts (`src[k]` is the source of ghost `n + k`).

@@ -4,10 +4,11 @@
 //!
 //! Law: Young, `cos θ = (α_gw − α_dw)/α_gd`, θ through the droplet, measured by a circle fit
 //! to the droplet surface above the wall (meniscus-analysis `contact_angle`), averaged over
-//! the second half of the run. At nx = 40 (R/dx = 7.5, h = 3dx: the kernel spans 40 % of the
-//! radius) the full-resolution table of docs/wetting.md shows errors of a few degrees that
-//! shrink with resolution, so the tolerances here are those of nx = 40 (stated per test);
-//! the 2° target belongs to nx = 121 and is checked by the commands in docs/wetting.md.
+//! the second half of the run. At nx = 40 (R/dx = 7.5; h = 3dx spans 40 % of the radius) the
+//! measured errors for 45°–135° are below 1.5° but single snapshots scatter by ±1–2° (the
+//! droplet is not at rest: capillary waves and the acoustic field of the initial relaxation,
+//! c = 10), so the tolerance is 3° (mean of 10 snapshots); the 2° target belongs to nx = 121 and
+//! is checked by the commands in docs/wetting.md.
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use sph::cases::{self, WallModel, WettingCase};
@@ -60,7 +61,7 @@ fn tensions(gd: f64, gw: f64, dw: f64) -> WettingCase {
 /// Corrected pair tensions (default `sph/surfacetension`): three Young angles at nx = 40.
 #[test]
 fn pair_tensions_obey_young() {
-    const TOL: f64 = 5.0; // nx = 40; see the module doc
+    const TOL: f64 = 3.0; // nx = 40; see the module doc
     for (gw, dw) in [(1.0, 0.5), (1.0, 1.0), (1.0, 1.5)] {
         let young = physics::wetting::young_angle_deg(1.0, gw, dw);
         let (theta, umax) = angle(40, &tensions(1.0, gw, dw), 0.5);
@@ -72,7 +73,7 @@ fn pair_tensions_obey_young() {
 /// The contact angle as an input (`sph/contactangle`): three angles at nx = 40.
 #[test]
 fn prescribed_angle_is_reached() {
-    const TOL: f64 = 5.0; // nx = 40; see the module doc
+    const TOL: f64 = 3.0; // nx = 40; see the module doc
     for theta in [45.0, 90.0, 135.0] {
         let case = WettingCase {
             wall: WallModel::Angle { theta, gd: 1.0 },
@@ -82,6 +83,25 @@ fn prescribed_angle_is_reached() {
         println!("prescribed {theta}°: measured {got:.2}°, u_max {umax:.3}");
         assert!((got - theta).abs() < TOL, "{got} vs {theta}");
     }
+}
+
+/// The angle model stays put with gravity on (Bond number ρ g R'²/α ≈ 0.45 for g = 5,
+/// R' ≈ 0.3 the cap radius of 60°): no blow-up, and the apparent angle of the slightly
+/// flattened cap within 3° of the prescribed one (measured 58.1° at nx = 40, 58.5° without
+/// gravity).
+#[test]
+fn prescribed_angle_with_gravity() {
+    let case = WettingCase {
+        wall: WallModel::Angle {
+            theta: 60.0,
+            gd: 1.0,
+        },
+        gravity: 5.0,
+        ..WettingCase::default()
+    };
+    let (got, umax) = angle(40, &case, 0.5);
+    println!("prescribed 60° with g = 5: measured {got:.2}°, u_max {umax:.3}");
+    assert!((got - 60.0).abs() < 3.0, "{got}");
 }
 
 /// The reference's stress (`sph/surfacetension/reference`) keeps the reference's miss: case 2

@@ -20,18 +20,40 @@
 //!    sum of the interfaces' stresses, so the triple region carries a tension that belongs to
 //!    no interface.
 //!
-//! # The corrected stress (`sph/surfacetension`, the default)
+//! # The corrected model (`sph/surfacetension`, the default)
 //!
-//! Each interface on its own, with the tangential projector (Lafaurie et al. 1994; the
-//! continuum surface stress of Brackbill et al. 1992, whose divergence is `−α κ n |∇C|`):
+//! **Stress.** Each fluid interface on its own, with the tangential projector (Lafaurie et
+//! al. 1994; the continuum surface stress whose divergence is the CSF force `−α κ n |∇C|`,
+//! Brackbill et al. 1992):
 //!
-//! `Π_i = Σ_{b ≠ a} α_ab |g_ib| (I − n_ib n_ib)`,  `g_ib = Σ_{j ∈ b} (σ_i/σ_j²) (−∂W/∂r) e_ij`,
+//! `Π_i = Σ_{b ≠ a, b fluid} α_ab |g_ib| (I − n_ib n_ib)`,  `g_ib = Σ_{j ∈ b} (σ_i/σ_j²) (−∂W/∂r) e_ij`,
 //!
-//! with `g_ib` the Hu & Adams (2006, eq. 23) gradient of the colour of phase b seen from i.
-//! A flat interface then has no normal stress (no pressure dip) and carries its full tension
-//! α tangentially on both of its sides — in the wall as in the fluid — and the interfaces
-//! add like the surface energies of Young's balance. The force is unchanged:
+//! `g_ib` the Hu & Adams (2006, eq. 23) gradient of the colour of phase b seen from i. A flat
+//! interface then has no normal stress (no pressure dip) and the interfaces add like the
+//! surface energies of Young's balance. The force is unchanged between fluid particles:
 //! `f_i = Σ_j (V_i² Π_i + V_j² Π_j)·∇_i W_ij` (pairwise antisymmetric).
+//!
+//! **Rigid walls** (types all of whose particles are held by `fix setforce 0 0 0`, as the
+//! reference's scripts build them) are not a phase of the stress, because a rigid body cannot
+//! carry its half of an interface layer nor exert a force along itself at rest:
+//!
+//! 1. *Normal reaction.* For a fluid particle next to a wall, pairs with wall particles use
+//!    `Π_j := Π_i` (the stress continues into the wall, so the discrete divergence sees a
+//!    full kernel), and of that reaction only the part along the wall normal `n_w` is kept.
+//! 2. *Contact-line force.* The wall–fluid tensions matter only where they jump, at the
+//!    contact line, where they pull with `α_gw − α_dw` along the wall (Young's balance):
+//!    `F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L_i⁻¹ g_ib · χ_i/(D/2)`,
+//!    `χ = (1 − d/D)₊` with d the distance from the wall surface, `D = h − s` (s the wall
+//!    spacing: closer particles all see wall particles; `∫χ dd = D/2`, exact for lattice rows), and
+//!    `L_i = Σ_{j fluid} (σ_i/σ_j²)(−F_ij) r_ij⊗r_ij` the gradient correction of Bonet & Lok
+//!    (1999) for the kernel the wall cuts off. Each side of a fluid interface holds half of
+//!    `∫|∇C| = 1`, so both sides together carry the full jump, spread over the interface
+//!    layer within h of the wall (not concentrated in the first particle row).
+//! 3. *Density.* Wall particles keep their type's ρ₀ instead of the kernel sum (through which
+//!    every disturbance of the fluid next to the wall became a wall pressure gradient, i.e.
+//!    a force along the wall).
+//!
+//! The three are switched together by [`StressForm::rigid_walls`] / `hold_wall_density`.
 //!
 //! # The contact angle as an input (`sph/contactangle`)
 //!
@@ -52,9 +74,9 @@ pub struct StressForm {
     /// Isotropic part `|g| I` (true: `|g|(I − nn)`, purely tangential) or `|g| I/d` (false,
     /// the reference).
     pub full_isotropic: bool,
-    /// Rigid walls (types held by `fix setforce 0 0 0`) take no part in the surface-stress
-    /// force; the fluid particles next to a wall carry its wall–fluid tension in full
-    /// (weight [`WALL_WEIGHT`]) (true), or walls are an ordinary phase (false, the reference).
+    /// Rigid walls (types held by `fix setforce 0 0 0`) are not a phase of the stress: normal
+    /// reaction of the continued fluid stress and the contact-line force of the wall-tension
+    /// jump (module doc) (true), or walls are an ordinary phase (false, the reference).
     /// Needs `per_interface`.
     pub rigid_walls: bool,
     /// Rigid walls keep the reference density ρ₀ of their type instead of the kernel sum
@@ -64,21 +86,15 @@ pub struct StressForm {
     pub hold_wall_density: bool,
 }
 
-/// Weight of a wall–fluid interface in a fluid particle's stress when walls are rigid: the
-/// fluid side of a flat wall layer holds half of `∫|∇C| dy = 1` (0.5004 for the quintic with
-/// h = 3dx on a square lattice, test `fluid_side_of_a_wall_layer_is_half`), the wall side
-/// the other half, which a rigid wall cannot transmit.
-pub const WALL_WEIGHT: f64 = 2.0;
-
 impl StressForm {
-    /// The reference's stress `|c|(I/d − nn)` of the summed colour gradient.
+    /// The reference's stress `|c|(I/d − nn)` of the summed colour gradient, walls as a phase.
     pub const REFERENCE: StressForm = StressForm {
         per_interface: false,
         full_isotropic: false,
         rigid_walls: false,
         hold_wall_density: false,
     };
-    /// The corrected stress `Σ_b α_ab |g_b|(I − n_b n_b)` (default).
+    /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
         per_interface: true,
         full_isotropic: true,
