@@ -332,10 +332,11 @@ pub fn detect_walls(sim: &mut crate::Simulation) {
 }
 
 /// Sets the density of owned rigid-wall particles to their type's ρ₀ (of
-/// `sph/taitwater/multiphase`) when the stress form holds wall densities; called right after
+/// `sph/taitwater/multiphase`) when the stress form holds wall densities and there is a
+/// surface-tension style (without one, walls are summed as in the reference); called right after
 /// the density sum, before ρ reaches the ghosts.
 pub fn hold_wall_density(ff: &ForceField, p: &mut Particles) {
-    if !ff.stress_form().hold_wall_density {
+    if !ff.stress_form().hold_wall_density || !ff.has_surface() {
         return;
     }
     let rigid = ff.rigid_types();
