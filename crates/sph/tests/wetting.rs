@@ -198,3 +198,29 @@ fn contact_angle_coefficients() {
         Some(StyleKind::SurfaceTensionReference)
     );
 }
+
+/// The walls of the reference's scripts (`fix ... setforce 0 0 0` on the wall group) are found
+/// at set-up: the wall type is rigid and has no surface-stress pairs under the corrected
+/// stress, while the reference's stress keeps the wall as a phase.
+#[test]
+fn rigid_walls_are_detected_from_setforce() {
+    for reference in [false, true] {
+        let case = WettingCase {
+            reference,
+            ..tensions(1.0, 1.0, 0.5)
+        };
+        let (mut sim, _) = cases::wetting(20, &case);
+        sim.run(0, &mut NoHooks).unwrap();
+        let ff = sim.forcefield.as_ref().unwrap();
+        assert_eq!(ff.rigid_types(), &[false, false, false, true]);
+        assert!(ff.pair(1, 2).surface_h > 0.0);
+        assert_eq!(ff.pair(1, 3).surface_h > 0.0, reference);
+        assert_eq!(ff.pair(3, 3).surface_h > 0.0, reference);
+        let rho_wall: Vec<f64> = (0..sim.particles.n_local())
+            .filter(|&i| sim.particles.kind[i] == 3)
+            .map(|i| sim.particles.rho[i])
+            .collect();
+        // held at ρ₀ = 1 by the corrected model, summed by the reference's
+        assert_eq!(rho_wall.iter().all(|&r| r == 1.0), !reference);
+    }
+}
