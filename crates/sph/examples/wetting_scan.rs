@@ -2,10 +2,10 @@
 //!
 //! `cargo run --release -p sph --example wetting_scan -- [key=value ...]` with
 //! `nx=60 t=0.5 gd=1 gw=1 dw=0.5` (pair tensions) or `theta=60` (angle as input),
-//! `form=corr|ref|iso|split|pi|rigid` (corrected stress, the reference's
+//! `form=corr|ref|iso|split|pi|summed` (corrected stress, the reference's
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
-//! isotropic part only / per-interface only / per-interface + full isotropic / per-interface +
-//! rigid walls with I/d / everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
+//! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
+//! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest).
 //! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
@@ -53,7 +53,6 @@ fn main() {
         "iso" => Some(custom(false, true, false)),
         "split" => Some(custom(true, false, false)),
         "pi" => Some(custom(true, true, false)),
-        "rigid" => Some(custom(true, false, true)),
         "summed" => Some(custom(true, true, true)),
         "corr" | "ref" => None,
         f => panic!("unknown form {f}"),
