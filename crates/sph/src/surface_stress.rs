@@ -1,0 +1,356 @@
+//! The passes of the corrected surface stress ([`crate::physics::wetting`]): one gather over
+//! neighbours per owned particle that sums the colour gradient of each other phase
+//! separately and builds `Π_i = Σ_b α_ab |g_ib| (I − n n)` (rigid walls excluded), and the
+//! contact-line force of the rigid-wall model; Π is then copied to the ghosts. One version
+//! for the general passes ([`crate::forcefield`]) and one for the fused rows
+//! ([`crate::fused`]); both call the same per-particle function, so they agree to round-off.
+//! They replace the stress that `prepare` / `fused::stresses` computed from the single
+//! colour vector when the force field's [`StressForm`] is not the reference's.
+
+use crate::forcefield::{ForceField, Scratch};
+use crate::fused::{FusedPair, FusedScratch};
+use crate::kernel::Kernel;
+use crate::neighbors::NeighborList;
+use crate::particles::Particles;
+use crate::physics::surface::Sym3;
+use crate::physics::wetting::{interface_stress, stress_of, StressForm, MAX_TYPES};
+use glam::DVec3;
+use rayon::prelude::*;
+
+/// The contact-line force of the rigid-wall model on each owned particle (0 away from walls).
+#[derive(Clone, Debug, Default)]
+pub struct WallScratch {
+    /// Force to add after the force pass.
+    pub force: Vec<DVec3>,
+}
+
+/// Read-only inputs of the per-particle function.
+struct Ctx<'a> {
+    x: &'a [DVec3],
+    mass: &'a [f64],
+    rho: &'a [f64],
+    kind: &'a [u32],
+    rigid: &'a [bool],
+    form: StressForm,
+    dim: usize,
+    nt1: usize,
+}
+
+/// Stress and wall force of owned particle `i` (physics::wetting, "rigid walls").
+/// `pairs()` yields `(j, F_ij)` for the neighbours within the colour cutoff with a non-zero
+/// α, or all of them when walls are rigid (the wall normal, the distance from the wall and
+/// the gradient correction need every neighbour); `alpha(a, b)` and `h(a, b)` are the
+/// colour-gradient tension and cutoff of a type pair.
+fn particle<I: Iterator<Item = (usize, f64)>>(
+    c: &Ctx,
+    i: usize,
+    alpha: impl Fn(usize, usize) -> f64,
+    h: impl Fn(usize, usize) -> f64,
+    pairs: impl Fn() -> I,
+) -> (Sym3, DVec3) {
+    let ti = c.kind[i] as usize;
+    let walls = c.form.rigid_walls;
+    if walls && c.rigid[ti] {
+        return (Sym3::default(), DVec3::ZERO);
+    }
+    let xi = c.x[i];
+    let vol_i = c.mass[i] / c.rho[i];
+    let mut g = [DVec3::ZERO; MAX_TYPES];
+    for (j, f) in pairs() {
+        // unit colour gradient of phase t_j seen from i (Hu & Adams 2006, eq. 23):
+        // σ_i/σ_j² (−F) r_ij with σ_i/σ_j² = V_j²/V_i
+        let vj = c.mass[j] / c.rho[j];
+        g[c.kind[j] as usize] += (-vj * vj / vol_i * f) * (xi - c.x[j]);
+    }
+    let g = &g[..c.nt1];
+    // Π_i = Σ_b α_ab |g_b| (I − n_b n_b), rigid walls left out
+    let stress = interface_stress(
+        g,
+        |b| {
+            if walls && c.rigid[b] {
+                0.0
+            } else {
+                alpha(ti, b)
+            }
+        },
+        c.dim,
+        c.form.full_isotropic,
+    );
+    if !walls {
+        return (stress, DVec3::ZERO);
+    }
+    // the wall with the strongest colour gradient, and its unit normal (into the fluid)
+    let Some(w) = (0..c.nt1)
+        .filter(|&b| c.rigid[b] && g[b] != DVec3::ZERO)
+        .max_by(|&a, &b| g[a].length_squared().total_cmp(&g[b].length_squared()))
+    else {
+        return (stress, DVec3::ZERO);
+    };
+    let nw = g[w].normalize();
+    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
+    // so the divergence next to the wall sees a full kernel), but a rigid wall pushes only
+    // along its normal: the tangential part of that reaction is dropped.
+    let mut mirror = DVec3::ZERO;
+    // distance from the wall surface: smallest n_w·(x_i − x_j) − s_j/2 over its particles
+    let (mut dist, mut spacing) = (f64::INFINITY, 0.0);
+    // L = Σ_{j fluid} (V_j²/V_i)(−F) r_ij⊗r_ij (= I for a full kernel; Bonet & Lok 1999)
+    let mut l = glam::DMat3::ZERO;
+    for (j, f) in pairs() {
+        let d = xi - c.x[j];
+        let vj = c.mass[j] / c.rho[j];
+        let tj = c.kind[j] as usize;
+        if c.rigid[tj] {
+            mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
+            if tj == w {
+                let s = vj.powf(1.0 / c.dim as f64);
+                let dj = nw.dot(d) - 0.5 * s;
+                if dj < dist {
+                    (dist, spacing) = (dj, s);
+                }
+            }
+        } else {
+            let k = -vj * vj / vol_i * f;
+            l += glam::DMat3::from_cols(k * d.x * d, k * d.y * d, k * d.z * d);
+        }
+    }
+    let mirror = nw * nw.dot(mirror);
+    // (2) The contact-line force: the jump of the wall tensions across the contact line,
+    // spread over the fluid interfaces' layer within h of the wall:
+    // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(D/2), χ = (1 − d/D)₊, ∫χ dd = D/2,
+    // with the gradient corrected for the kernel the wall cuts off (each side of a fluid
+    // interface holds half of ∫|∇C| = 1, so both sides together carry α_bw − α_aw).
+    // band depth D = h − s: every particle closer than D sees wall particles, and on a
+    // lattice the kink of χ falls between two rows, so the rows' midpoint sum of χ is D/2
+    let depth = h(ti, w) - spacing;
+    let chi = (1.0 - dist.max(0.0) / depth).max(0.0);
+    if chi == 0.0 || depth <= 0.0 {
+        return (stress, mirror);
+    }
+    if c.dim == 2 {
+        l.z_axis = DVec3::Z;
+    }
+    if l.determinant() <= 1e-6 {
+        return (stress, mirror);
+    }
+    let l_inv = l.inverse();
+    let alpha_aw = alpha(ti, w);
+    let mut f = DVec3::ZERO;
+    for (b, &gb) in g.iter().enumerate() {
+        if c.rigid[b] || b == ti || gb == DVec3::ZERO || alpha(ti, b) == 0.0 {
+            continue;
+        }
+        let gc = l_inv * gb;
+        let tangential = gc - gc.dot(nw) * nw;
+        f -= (alpha(b, w) - alpha_aw) * tangential;
+    }
+    (stress, mirror + f * (chi / (0.5 * depth) * vol_i))
+}
+
+/// Copies the owned stresses to the ghosts (`src[k]` is the source of ghost `n + k`).
+fn to_ghosts(stress: &mut [Sym3], n: usize, src: &[u32]) {
+    for (k, &s) in src.iter().enumerate() {
+        stress[n + k] = stress[s as usize];
+    }
+}
+
+/// The combined-gradient stress with the given isotropic part, for every particle.
+fn combined(p: &Particles, dim: usize, full: bool, out: &mut Vec<Sym3>) {
+    out.resize(p.n_total(), Sym3::default());
+    out.par_iter_mut()
+        .enumerate()
+        .for_each(|(i, o)| *o = stress_of(p.colour[i], dim, full));
+}
+
+/// General passes: overwrite the stress of `prepare` according to the force field's form.
+pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratch, src: &[u32]) {
+    let form = ff.stress_form();
+    let dim = ff.dim();
+    if form == StressForm::REFERENCE || !ff.has_surface() {
+        return;
+    }
+    if !form.per_interface {
+        combined(p, dim, form.full_isotropic, &mut s.stress);
+        return;
+    }
+    assert!(
+        ff.ntypes() < MAX_TYPES,
+        "per-interface stress: too many types"
+    );
+    let n = p.n_local();
+    let kernel = Kernel::Quintic.in_dim(dim);
+    let ctx = Ctx {
+        x: &p.x,
+        mass: &p.mass,
+        rho: &p.rho,
+        kind: &p.kind,
+        rigid: ff.rigid_types(),
+        form,
+        dim,
+        nt1: ff.ntypes() + 1,
+    };
+    let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
+
+    s.stress.resize(p.n_total(), Sym3::default());
+    s.wall.force.resize(n, DVec3::ZERO);
+    s.stress[..n]
+        .par_iter_mut()
+        .zip(s.wall.force[..n].par_iter_mut())
+        .enumerate()
+        .for_each(|(i, (o, wf))| {
+            let ti = p.kind[i] as usize;
+            let xi = p.x[i];
+            let pairs = || {
+                nl.of(i).iter().filter_map(move |&j| {
+                    let j = j as usize;
+                    let tj = p.kind[j] as usize;
+                    let (h, alpha) = colour(ti, tj)?;
+                    let r2 = (xi - p.x[j]).length_squared();
+                    let wanted = alpha != 0.0 || form.rigid_walls;
+                    (r2 < h * h && wanted).then(|| (j, kernel.f(r2.sqrt(), h)))
+                })
+            };
+            (*o, *wf) = particle(
+                &ctx,
+                i,
+                |a, b| colour(a, b).map_or(0.0, |c| c.1),
+                |a, b| colour(a, b).map_or(0.0, |c| c.0),
+                pairs,
+            );
+        });
+    to_ghosts(&mut s.stress, n, src);
+}
+
+/// Fused passes: overwrite the stress of `fused::stresses` according to the form.
+pub fn fused(
+    ff: &ForceField,
+    table: &[FusedPair],
+    p: &Particles,
+    nl: &NeighborList,
+    s: &mut FusedScratch,
+    ws: &mut WallScratch,
+    src: &[u32],
+) {
+    let form = ff.stress_form();
+    let dim = ff.dim();
+    if form == StressForm::REFERENCE || !ff.has_surface() {
+        return;
+    }
+    if !form.per_interface {
+        combined(p, dim, form.full_isotropic, &mut s.stress);
+        return;
+    }
+    assert!(
+        ff.ntypes() < MAX_TYPES,
+        "per-interface stress: too many types"
+    );
+    let n = p.n_local();
+    let nt1 = ff.ntypes() + 1;
+    let ctx = Ctx {
+        x: &p.x,
+        mass: &p.mass,
+        rho: &p.rho,
+        kind: &p.kind,
+        rigid: ff.rigid_types(),
+        form,
+        dim,
+        nt1,
+    };
+    let (rows_j, rows_f, count) = (&s.j, &s.f, &s.count);
+
+    s.stress.resize(p.n_total(), Sym3::default());
+    ws.force.resize(n, DVec3::ZERO);
+    s.stress[..n]
+        .par_iter_mut()
+        .zip(ws.force[..n].par_iter_mut())
+        .enumerate()
+        .for_each(|(i, (o, wf))| {
+            let ti = p.kind[i] as usize;
+            let row = &table[ti * nt1..(ti + 1) * nt1];
+            let start = nl.offsets[i] as usize;
+            let end = start + count[i] as usize;
+            let pairs = || {
+                (start..end).filter_map(move |k| {
+                    let j = rows_j[k] as usize;
+                    let tj = p.kind[j] as usize;
+                    let wanted = row[tj].alpha != 0.0 || form.rigid_walls;
+                    wanted.then(|| (j, rows_f[k]))
+                })
+            };
+            (*o, *wf) = particle(
+                &ctx,
+                i,
+                |a, b| table[a * nt1 + b].alpha,
+                |a, b| 1.0 / table[a * nt1 + b].inv_h,
+                pairs,
+            );
+        });
+    to_ghosts(&mut s.stress, n, src);
+}
+
+/// Adds the contact-line force of the rigid-wall model (computed with the stress) to f.
+pub fn wall_force(ff: &ForceField, p: &mut Particles, _nl: &NeighborList, ws: &WallScratch) {
+    let form = ff.stress_form();
+    if !(form.rigid_walls && form.per_interface && ff.has_surface()) {
+        return;
+    }
+    let n = p.n_local().min(ws.force.len());
+    p.f[..n]
+        .par_iter_mut()
+        .zip(ws.force[..n].par_iter())
+        .for_each(|(f, w)| *f += *w);
+}
+
+/// Marks as rigid walls the types all of whose particles are held by `fix setforce 0 0 0`
+/// (constant zeros, no region) — how the reference's scripts build walls — and hands the list
+/// to the force field (called at each run's set-up, before the fused table is built).
+pub fn detect_walls(sim: &mut crate::Simulation) {
+    use crate::fixes::{Fix, Value};
+    let Some(ff) = sim.forcefield.as_mut() else {
+        return;
+    };
+    let mut held = 0u32;
+    for nf in &sim.fixes {
+        if let Fix::SetForce { f, region: None } = &nf.fix {
+            if f.iter()
+                .all(|c| matches!(c, Some(Value::Const(v)) if *v == 0.0))
+            {
+                held |= nf.group;
+            }
+        }
+    }
+    let p = &sim.particles;
+    let nt1 = ff.ntypes() + 1;
+    let mut any = vec![false; nt1];
+    let mut all = vec![true; nt1];
+    for i in 0..p.n_local() {
+        let t = p.kind[i] as usize;
+        any[t] = true;
+        all[t] &= p.mask[i] & held != 0;
+    }
+    let rigid: Vec<bool> = (0..nt1).map(|t| t > 0 && any[t] && all[t]).collect();
+    ff.set_rigid_types(&rigid);
+}
+
+/// Sets the density of owned rigid-wall particles to their type's ρ₀ (of
+/// `sph/taitwater/multiphase`) when the stress form holds wall densities and there is a
+/// surface-tension style (without one, walls are summed as in the reference); called right after
+/// the density sum, before ρ reaches the ghosts.
+pub fn hold_wall_density(ff: &ForceField, p: &mut Particles) {
+    if !ff.stress_form().hold_wall_density || !ff.has_surface() {
+        return;
+    }
+    let rigid = ff.rigid_types();
+    if !rigid.iter().any(|&r| r) {
+        return;
+    }
+    let types = ff.multiphase_types();
+    let n = p.n_local();
+    for i in 0..n {
+        let t = p.kind[i] as usize;
+        if rigid[t] {
+            if let Some(tt) = types[t] {
+                p.rho[i] = tt.rho0;
+            }
+        }
+    }
+}
