@@ -93,7 +93,15 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     let mut k = start;
     while k < cmd.words.len() {
         let name = cmd.words[k].text.as_str();
-        let kind = StyleKind::from_name(name).ok_or_else(|| style_error(cmd, k - 1, name))?;
+        let mut kind = StyleKind::from_name(name).ok_or_else(|| style_error(cmd, k - 1, name))?;
+        // `sph/surfacetension reference`: the reference program's surface stress, exactly
+        // (docs/wetting.md); the default is the corrected model
+        if kind == StyleKind::SurfaceTension
+            && cmd.words.get(k + 1).is_some_and(|w| w.text == "reference")
+        {
+            kind = StyleKind::SurfaceTensionReference;
+            k += 1;
+        }
         let mut every = 0;
         if kind.takes_every() {
             let w = cmd.words.get(k + 1).ok_or_else(|| {
@@ -174,7 +182,17 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             return Ok(());
         }
         k = 4;
-        let kind = StyleKind::from_name(&w.text).ok_or_else(|| style_error(cmd, 2, &w.text))?;
+        let mut kind = StyleKind::from_name(&w.text).ok_or_else(|| style_error(cmd, 2, &w.text))?;
+        // `sph/surfacetension reference` on the pair_style line: its pair_coeff lines still
+        // name sph/surfacetension
+        if kind == StyleKind::SurfaceTension
+            && ff
+                .styles()
+                .iter()
+                .any(|s| s.kind == StyleKind::SurfaceTensionReference)
+        {
+            kind = StyleKind::SurfaceTensionReference;
+        }
         if !ff.styles().iter().any(|s| s.kind == kind) {
             return Err(cmd.error_at(
                 2,

@@ -309,3 +309,44 @@ print('OK', sorted(pd.keys()))\n";
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+/// `sph/surfacetension reference` selects the reference's surface stress; its pair_coeff
+/// lines still name sph/surfacetension; the default is the corrected model (docs/wetting.md).
+#[test]
+fn surfacetension_reference_keyword() {
+    let base = "\
+units si
+dimension 2
+atom_style meso/multiphase
+boundary p p p
+region box block 0 1 0 1 -0.01 0.01 units box
+create_box 2 box
+lattice sq 0.1 origin 0.5 0.5 0
+create_atoms 1 box
+set group all mass 0.01
+set group all meso_rho 1.0
+STYLE
+pair_coeff * * sph/rhosum/multiphase 0.3
+pair_coeff * * sph/colorgradient 0.3 1.0
+pair_coeff * * sph/taitwater/multiphase 1 10 0.05 1 0.3 0
+pair_coeff * * sph/surfacetension 0.3
+fix integrate all meso
+timestep 1e-4
+run 2
+";
+    for style in [
+        "pair_style hybrid/overlay sph/rhosum/multiphase 1 sph/colorgradient 1 sph/taitwater/multiphase sph/surfacetension",
+        "pair_style hybrid/overlay sph/rhosum/multiphase 1 sph/colorgradient 1 sph/taitwater/multiphase sph/surfacetension reference",
+    ] {
+        let run = Run::new("st_reference").script(&base.replace("STYLE", style));
+        let out = run.run(&[]);
+        assert_eq!(out.code, 0, "{style}\n{}{}", out.stdout, out.stderr);
+    }
+    let run = Run::new("st_bad").script(&base.replace(
+        "STYLE",
+        "pair_style hybrid/overlay sph/rhosum/multiphase 1 sph/surfacetension bogus",
+    ));
+    let out = run.run(&[]);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stderr.contains("bogus"), "{}", out.stderr);
+}
