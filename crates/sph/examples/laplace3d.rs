@@ -67,56 +67,38 @@ fn main() {
         sum: f64,
         k: f64,
     }
+    /// Mean pressure p = c²ρ (c = 10) of the particles whose distance r from the centre
+    /// satisfies `sel(r)`, and their number.
+    fn mean_p(sim: &Simulation, c: DVec3, sel: impl Fn(f64) -> bool) -> (f64, f64) {
+        let p = &sim.particles;
+        let (mut s, mut n) = (0.0, 0.0);
+        for i in 0..p.n_local() {
+            if sel((p.x[i] - c).length()) {
+                s += 100.0 * p.rho[i];
+                n += 1.0;
+            }
+        }
+        (s / n, n)
+    }
     impl Hooks for Avg {
         fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
             Err("none".into())
         }
         fn end_of_step(&mut self, sim: &Simulation) -> sph::Result<Control> {
+            let (r0, h) = (self.r0, self.h);
+            let (pin, nin) = mean_p(sim, self.c, |r| r < r0 - h);
+            let (pout, _) = mean_p(sim, self.c, |r| r > r0 + h);
             if sim.step > self.half {
-                let p = &sim.particles;
-                let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
-                for i in 0..p.n_local() {
-                    let r = (p.x[i] - self.c).length();
-                    let pr = 100.0 * p.rho[i];
-                    if r < self.r0 - self.h {
-                        pin += pr;
-                        nin += 1.0;
-                    }
-                    if r > self.r0 + self.h {
-                        pout += pr;
-                        nout += 1.0;
-                    }
-                }
-                self.sum += pin / nin - pout / nout;
+                self.sum += pin - pout;
                 self.k += 1.0;
             }
             if sim.step.is_multiple_of(100) {
-                let p = &sim.particles;
-                let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0.0, 0.0, 0.0);
-                for i in 0..p.n_local() {
-                    let r = (p.x[i] - self.c).length();
-                    let pr = 100.0 * p.rho[i];
-                    if r < self.r0 - self.h {
-                        pin += pr;
-                        nin += 1.0;
-                    }
-                    if r > self.r0 + self.h {
-                        pout += pr;
-                        nout += 1.0;
-                    }
-                }
-                let (mut p2, mut n2) = (0.0, 0.0);
-                for i in 0..p.n_local() {
-                    if (p.x[i] - self.c).length() > self.r0 + 2.0 * self.h {
-                        p2 += 100.0 * p.rho[i];
-                        n2 += 1.0;
-                    }
-                }
+                let (pfar, nfar) = mean_p(sim, self.c, |r| r > r0 + 2.0 * h);
                 eprintln!(
-                    "t {:.3} dp(R±h) {:.4} dp(out R+2h) {:.4} (inside n={nin}, far n={n2})",
+                    "t {:.3} dp(R±h) {:.4} dp(out R+2h) {:.4} (inside n={nin}, far n={nfar})",
                     sim.time,
-                    pin / nin - pout / nout,
-                    pin / nin - p2 / n2
+                    pin - pout,
+                    pin - pfar
                 );
             }
             Ok(Control::Continue)
