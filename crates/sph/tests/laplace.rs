@@ -200,8 +200,8 @@ fn static_sphere_laplace_3d() {
 /// relaxes to the sphere of equal volume. Law: Rg → √(3/5)·R, R = (3V/4π)^{1/3}, V = N dx³,
 /// from the cube's a/2 (4 % larger). Tolerance 1 % at t = 1 (four damping times of the
 /// n = 2 mode, 5ν/R² = 4 s⁻¹); the lattice discretisation changes Rg by < 0.5 % at R/dx = 5.
-/// The pressure jump of the relaxed drop is printed: at this resolution it is 5–9 % above
-/// 2σ/R at t = 1–2 (the static sphere is within 3.3 %); see docs/physics.md.
+/// The pressure jump at t = 1 is printed: a single snapshot of an oscillating drop (±15 %);
+/// its time average is within 3 % of 2σ/R at R/dx = 7.4 (docs/physics.md).
 #[test]
 fn cube_relaxes_to_sphere_3d() {
     let nx = 16;
