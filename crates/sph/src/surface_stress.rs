@@ -161,21 +161,32 @@ fn combined(p: &Particles, dim: usize, full: bool, out: &mut Vec<Sym3>) {
         .for_each(|(i, o)| *o = stress_of(p.colour[i], dim, full));
 }
 
-/// General passes: overwrite the stress of `prepare` according to the force field's form.
-pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratch, src: &[u32]) {
+/// Whether the per-interface passes must run: false when the stress is the reference's
+/// (left as `prepare` made it) or there is no surface tension, and false after writing the
+/// combined-vector stress of the partial forms; asserts the type limit otherwise.
+fn needs_per_interface(ff: &ForceField, p: &Particles, stress: &mut Vec<Sym3>) -> bool {
     let form = ff.stress_form();
-    let dim = ff.dim();
     if form == StressForm::REFERENCE || !ff.has_surface() {
-        return;
+        return false;
     }
     if !form.per_interface {
-        combined(p, dim, form.full_isotropic, &mut s.stress);
-        return;
+        combined(p, ff.dim(), form.full_isotropic, stress);
+        return false;
     }
     assert!(
         ff.ntypes() < MAX_TYPES,
         "per-interface stress: too many types"
     );
+    true
+}
+
+/// General passes: overwrite the stress of `prepare` according to the force field's form.
+pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratch, src: &[u32]) {
+    let dim = ff.dim();
+    if !needs_per_interface(ff, p, &mut s.stress) {
+        return;
+    }
+    let form = ff.stress_form();
     let n = p.n_local();
     let kernel = Kernel::Quintic.in_dim(dim);
     let ctx = Ctx {
@@ -230,19 +241,11 @@ pub fn fused(
     ws: &mut WallScratch,
     src: &[u32],
 ) {
-    let form = ff.stress_form();
     let dim = ff.dim();
-    if form == StressForm::REFERENCE || !ff.has_surface() {
+    if !needs_per_interface(ff, p, &mut s.stress) {
         return;
     }
-    if !form.per_interface {
-        combined(p, dim, form.full_isotropic, &mut s.stress);
-        return;
-    }
-    assert!(
-        ff.ntypes() < MAX_TYPES,
-        "per-interface stress: too many types"
-    );
+    let form = ff.stress_form();
     let n = p.n_local();
     let nt1 = ff.ntypes() + 1;
     let ctx = Ctx {
