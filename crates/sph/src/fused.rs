@@ -10,7 +10,7 @@
 //! [`crate::physics`]; the results equal the general passes' to round-off.
 
 use crate::forcefield::TaitType;
-use crate::neighbors::NeighborList;
+use crate::neighbors::{row_blocks, NeighborList};
 use crate::particles::Particles;
 use crate::physics::surface::{self, Sym3};
 use crate::physics::{eos, Clamp};
@@ -105,25 +105,11 @@ pub fn density_and_pairs(
     // Split the aligned pair arrays into per-particle rows, in chunks of particles.
     const CHUNK: usize = 256;
     let (xk, small) = (&s.xk, &s.small);
-    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> = {
-        let mut out = Vec::with_capacity(n.div_ceil(CHUNK));
-        let mut jrest: &mut [u32] = &mut s.j;
-        let mut frest: &mut [f64] = &mut s.f;
-        let mut consumed = 0usize;
-        let mut i0 = 0;
-        while i0 < n {
-            let i1 = (i0 + CHUNK).min(n);
-            let len = offsets[i1] as usize - consumed;
-            let (ja, jb) = jrest.split_at_mut(len);
-            let (fa, fb) = frest.split_at_mut(len);
-            out.push((i0, i1, ja, fa));
-            jrest = jb;
-            frest = fb;
-            consumed += len;
-            i0 = i1;
-        }
-        out
-    };
+    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> = row_blocks(offsets, CHUNK, &mut s.j)
+        .into_iter()
+        .zip(row_blocks(offsets, CHUNK, &mut s.f))
+        .map(|((i0, j), (_, f))| (i0, (i0 + CHUNK).min(n), j, f))
+        .collect();
     let counts = &mut s.count[..n];
     let rho_out = &mut p.rho[..n];
     let mut count_chunks: Vec<&mut [u32]> = counts.chunks_mut(CHUNK).collect();

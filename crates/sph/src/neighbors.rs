@@ -117,6 +117,28 @@ impl CellGrid {
     }
 }
 
+/// Splits `data`, laid out in rows by `offsets` (row `i` is `offsets[i]..offsets[i+1]`),
+/// into one slice per block of `chunk` consecutive rows, with the block's first row index,
+/// so that blocks can be filled in parallel.
+pub fn row_blocks<'a, T>(
+    offsets: &[u32],
+    chunk: usize,
+    data: &'a mut [T],
+) -> Vec<(usize, &'a mut [T])> {
+    let n = offsets.len().saturating_sub(1);
+    let mut out = Vec::with_capacity(n.div_ceil(chunk.max(1)));
+    let mut rest = data;
+    let mut s = 0;
+    while s < n {
+        let e = (s + chunk).min(n);
+        let (a, b) = std::mem::take(&mut rest).split_at_mut((offsets[e] - offsets[s]) as usize);
+        out.push((s, a));
+        rest = b;
+        s = e;
+    }
+    out
+}
+
 /// Full neighbour lists of the owned particles in compressed rows.
 #[derive(Clone, Debug, Default)]
 pub struct NeighborList {
@@ -202,17 +224,7 @@ impl NeighborList {
         self.neighbors.clear();
         self.neighbors.resize(total, 0);
         // fill: split the list into the rows of CHUNK particles and fill them in parallel
-        let offsets = &self.offsets;
-        let mut rows: Vec<(usize, &mut [u32])> = Vec::with_capacity(n.div_ceil(CHUNK));
-        let mut rest: &mut [u32] = &mut self.neighbors;
-        let mut s = 0;
-        while s < n {
-            let e = (s + CHUNK).min(n);
-            let (a, b) = rest.split_at_mut((offsets[e] - offsets[s]) as usize);
-            rows.push((s, a));
-            rest = b;
-            s = e;
-        }
+        let rows = row_blocks(&self.offsets, CHUNK, &mut self.neighbors);
         rows.into_par_iter().for_each(|(s, out)| {
             let mut k = 0;
             for i in s..(s + CHUNK).min(n) {
