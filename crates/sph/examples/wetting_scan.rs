@@ -6,7 +6,9 @@
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
-//! with tension A instead of the largest).
+//! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
+//! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
+//! Young's angle; or a cap at ANGLE degrees).
 //! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
 //! means over the second half of the run.
@@ -35,12 +37,19 @@ fn main() {
         let young = physics::wetting::young_angle_deg(gd, gw, dw);
         (WallModel::Tensions { gd, gw, dw }, young)
     };
+    let start = kv.get("start").cloned().unwrap_or_else(|| "disc".into());
+    let start_angle = match start.as_str() {
+        "disc" => None,
+        "cap" => Some(young),
+        a => Some(a.parse::<f64>().expect("start=disc|cap|ANGLE")),
+    };
     let case = WettingCase {
         wall,
         reference: form == "ref",
         gravity: num("g", 0.0),
         radius: num("r", 0.1875),
         c0: num("c", 10.0),
+        start_angle,
     };
     let (mut sim, ylo) = cases::wetting(nx, &case);
     let custom = |per_interface, full_isotropic, rigid_walls| StressForm {
@@ -78,9 +87,28 @@ fn main() {
         "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps}",
         case.gravity, case.c0, sim.dt
     );
+    {
+        // the initial droplet as the lattice has it
+        let p = &sim.particles;
+        let n = p.n_local();
+        let xs: Vec<f64> = p.x[..n].iter().map(|x| x.x).collect();
+        let ys: Vec<f64> = p.x[..n].iter().map(|x| x.y).collect();
+        let mut params = ContactAngleParams::new(2u32, dx, WallSurface::Height(ylo));
+        params.wall_type = Some(3);
+        let n_drop = p.kind[..n].iter().filter(|&&k| k == 2).count();
+        let area = n_drop as f64 * dx * dx;
+        let area0 = 0.5 * std::f64::consts::PI * case.radius.powi(2);
+        match contact_angle(&xs, &ys, &p.kind[..n], &params) {
+            Ok(ca) => println!(
+                "start={start} initial: fit {:.2}° cap {:.2}°, droplet area {area:.5} (half-disc {area0:.5})",
+                ca.theta_fit_deg, ca.theta_cap_deg
+            ),
+            Err(e) => println!("start={start} initial: no angle ({e})"),
+        }
+    }
     println!("    t   fit°    cap°   u_max   u_rms  rho_g,min(CL) rho_min(all)");
     let mut done = 0;
-    let mut late: Vec<[f64; 5]> = Vec::new();
+    let mut late: Vec<[f64; 6]> = Vec::new();
     let t0 = std::time::Instant::now();
     let mut first = true;
     while done < n_steps {
@@ -146,9 +174,20 @@ fn main() {
             sim.time
         );
         if sim.time >= 0.5 * t_end - 1e-12 {
-            late.push([fit, cap, umax, urms, rho_cl]);
+            late.push([fit, cap, umax, urms, rho_cl, sim.time]);
         }
     }
+    // drift of the fit angle over the window: least-squares slope, degrees per unit time
+    let slope = {
+        let k = late.len() as f64;
+        let (mt, ma) = (
+            late.iter().map(|r| r[5]).sum::<f64>() / k,
+            late.iter().map(|r| r[0]).sum::<f64>() / k,
+        );
+        let sxy: f64 = late.iter().map(|r| (r[5] - mt) * (r[0] - ma)).sum();
+        let sxx: f64 = late.iter().map(|r| (r[5] - mt).powi(2)).sum();
+        sxy / sxx
+    };
     let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
     let sd = |k: usize| {
         let mean = m(k);
@@ -156,8 +195,9 @@ fn main() {
     };
     let mx = |k: usize| late.iter().map(|r| r[k]).fold(0.0, f64::max);
     println!(
-        "RESULT nx={nx} form={form} young={young:.2} fit={:.2}±{:.2} cap={:.2} err_fit={:+.2} \
-         u_max={:.4} (peak {:.4}) u_rms={:.4} Ca={:.2e} rho_g_cl={:.3} wall_s={:.0}",
+        "RESULT nx={nx} form={form} start={start} young={young:.2} fit={:.2}±{:.2} cap={:.2} \
+         err_fit={:+.2} drift={slope:+.2}°/t u_max={:.4} (peak {:.4}) u_rms={:.4} Ca={:.2e} \
+         rho_g_cl={:.3} wall_s={:.0}",
         m(0),
         sd(0),
         m(1),

@@ -157,10 +157,16 @@ pub struct WettingCase {
     pub reference: bool,
     /// Gravity on the fluids, pointing towards the bottom wall (default: 0).
     pub gravity: f64,
-    /// Droplet radius of the initial half-disc (default: 0.1875).
+    /// Droplet radius of the initial half-disc (default: 0.1875); with `start_angle` the
+    /// radius of the half-disc whose area the initial cap keeps.
     pub radius: f64,
     /// Sound speed of every phase (default: 10, the reference's).
     pub c0: f64,
+    /// Initial shape: `None` the half-disc of `radius` (the lecture's, default); `Some(θ)` a
+    /// circular cap of the same area π·radius²/2 meeting the wall at θ degrees (through the
+    /// droplet, 0 < θ < 180), e.g. the target angle so the droplet need not spread or
+    /// dewet from 90° first. Lattice particles inside the cap are droplet.
+    pub start_angle: Option<f64>,
 }
 
 impl Default for WettingCase {
@@ -175,8 +181,22 @@ impl Default for WettingCase {
             gravity: 0.0,
             radius: 0.1875,
             c0: 10.0,
+            start_angle: None,
         }
     }
+}
+
+/// The circular cap of area π r²/2 (the half-disc of radius `r`) meeting a wall at `theta_deg`
+/// (through the cap): returns its circle radius R and the height of its centre above the wall,
+/// −R cos θ. The cap's area is R²(θ − sin θ cos θ).
+pub fn cap_of_half_disc_area(r: f64, theta_deg: f64) -> (f64, f64) {
+    assert!(
+        theta_deg > 0.0 && theta_deg < 180.0,
+        "cap angle {theta_deg}° outside (0°, 180°)"
+    );
+    let t = theta_deg.to_radians();
+    let big_r = r * (0.5 * std::f64::consts::PI / (t - t.sin() * t.cos())).sqrt();
+    (big_r, -big_r * t.cos())
 }
 
 /// The lecture's contact-angle geometry (see [`contact_angle`]) with any wall model, the
@@ -200,10 +220,15 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
     let xc = 0.5 * side;
     let wall_bit = sim.groups.find_or_create("wall").expect("group");
     let fluid_bit = sim.groups.find_or_create("fluid").expect("group");
+    // the droplet: a circle of radius `rc` centred `yc` above the wall surface, cut by the wall
+    let (rc, yc) = match case.start_angle {
+        None => (case.radius, 0.0),
+        Some(theta) => cap_of_half_disc_area(case.radius, theta),
+    };
     for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
         let kind = if x.y < ylo || x.y > yhi {
             3
-        } else if (x.x - xc).powi(2) + (x.y - ylo).powi(2) <= case.radius.powi(2) {
+        } else if (x.x - xc).powi(2) + (x.y - ylo - yc).powi(2) <= rc.powi(2) {
             2
         } else {
             1
