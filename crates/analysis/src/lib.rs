@@ -6,6 +6,7 @@
 //! | module | what | source |
 //! |---|---|---|
 //! | [`contact_angle`] | contact angle of a 2-D sessile droplet from particle data (circle fit and cap height/width) | reference-physics.md `contact_angle`; Kasa 1976, Pratt 1987 |
+//! | [`contact_angle_curved`] | contact angle of a 2-D droplet on a circular wall (a cylinder): circle fit intersected with the wall circle | law of cosines; Kasa 1976, Chernov 2010 |
 //! | [`riemann`] | exact Riemann solver for the ideal-gas Euler equations | Toro, *Riemann Solvers and Numerical Methods for Fluid Dynamics*, 3rd ed., ch. 4 |
 //! | [`poiseuille`] | start-up plane Poiseuille flow, series solution | Morris, Fox & Zhu 1997, J. Comput. Phys. 136, eq. (21) |
 //! | [`heat`] | `erf`/`erfc`, conduction between two semi-infinite media | Carslaw & Jaeger 1959 §2.15; Cleary & Monaghan 1999 |
@@ -21,6 +22,7 @@
 
 pub mod capillary;
 pub mod contact_angle;
+pub mod contact_angle_curved;
 pub mod heat;
 pub mod poiseuille;
 pub mod riemann;

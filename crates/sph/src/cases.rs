@@ -7,6 +7,8 @@ use crate::lattice::{Lattice, LatticeStyle};
 use crate::physics::StyleKind;
 use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
 
+pub mod cylinder;
+
 /// Per-type parameters of the multiphase stack.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Phase {

@@ -1,0 +1,183 @@
+//! Droplet on a cylinder (curved rigid wall): contact angle against Young's law
+//! (docs/wetting-curved.md).
+//!
+//! `cargo run --release -p sph --example wetting_cylinder -- [key=value ...]` with
+//! `nx=60 t=1.0 samples=20` and the wall model `theta=60` (angle input, `sph/contactangle`,
+//! with `gd=1`) or `gd=1 gw=1 dw=0.5` (pair tensions; used when `theta` is absent);
+//! `start=90` (angle of the initial droplet circle), `rc=0.2` (cylinder radius), `c=10`
+//! (sound speed), `wall=square|rings` (wall particles on the lattice sites inside the disc, or
+//! on concentric rings: a smooth wall surface), `form=ref` (the reference's stress), `dump=DIR` (write `x y type` of every
+//! particle at each sample to DIR/sNNN.txt).
+//!
+//! Prints at each sample: the angle of the circle fitted to the whole droplet–gas interface
+//! (the same at both contact points), the angles at the left and right contact points from a
+//! circle fitted to each half of the interface, the azimuths of the two contact points and of
+//! the droplet axis (from the cylinder centre, degrees from +x), the largest and RMS fluid
+//! speeds; at the end a RESULT line with the means ± standard deviations over the second half.
+use meniscus_analysis::contact_angle_curved::{
+    contact_angle_on_circle, CircularWall, CurvedParams,
+};
+use sph::cases::cylinder::{droplet_on_cylinder, CylinderCase, WallLattice};
+use sph::cases::WallModel;
+use sph::*;
+use std::io::Write;
+
+fn main() {
+    let mut kv = std::collections::HashMap::new();
+    for a in std::env::args().skip(1) {
+        if let Some((k, v)) = a.split_once('=') {
+            kv.insert(k.to_string(), v.to_string());
+        }
+    }
+    let num = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().unwrap()).unwrap_or(d);
+    let nx = num("nx", 60.0) as usize;
+    let t_end = num("t", 1.0);
+    let samples = num("samples", 20.0) as usize;
+    let gd = num("gd", 1.0);
+    let (wall, young) = if let Some(theta) = kv.get("theta") {
+        let theta: f64 = theta.parse().unwrap();
+        (WallModel::Angle { theta, gd }, theta)
+    } else {
+        let (gw, dw) = (num("gw", 1.0), num("dw", 0.5));
+        let young = physics::wetting::young_angle_deg(gd, gw, dw);
+        (WallModel::Tensions { gd, gw, dw }, young)
+    };
+    let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());
+    let case = CylinderCase {
+        wall,
+        reference: form == "ref",
+        cylinder_radius: num("rc", 0.2),
+        start_angle: num("start", 90.0),
+        c0: num("c", 10.0),
+        wall_lattice: match kv.get("wall").map(String::as_str) {
+            None | Some("square") => WallLattice::Square,
+            Some("rings") => WallLattice::Rings,
+            Some(w) => panic!("unknown wall {w} (square|rings)"),
+        },
+        ..CylinderCase::default()
+    };
+    let dump = kv.get("dump").cloned();
+    if let Some(d) = &dump {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    let (mut sim, geo) = droplet_on_cylinder(nx, &case);
+    let n_steps = (t_end / sim.dt).round() as u64;
+    let per = (n_steps / samples as u64).max(1);
+    println!(
+        "nx={nx} form={form} wall={wall:?} {:?} young={young:.2} start={} Rc={} c={} dt={:.4e} \
+         steps={n_steps} particles={} droplet={} (R0={:.4})",
+        case.wall_lattice,
+        case.start_angle,
+        geo.radius,
+        case.c0,
+        sim.dt,
+        sim.particles.n_local(),
+        geo.drop_particles,
+        geo.drop_radius
+    );
+    println!("     t    fit°   left°  right°   az_L°   az_R° axis°   u_max   u_rms  rho_min");
+    let wall_c = CircularWall {
+        center: geo.center,
+        radius: geo.radius,
+    };
+    let mut params = CurvedParams::new(2u32, geo.dx, wall_c);
+    params.wall_type = Some(3);
+    let mut done = 0;
+    let mut late: Vec<[f64; 6]> = Vec::new();
+    let t0 = std::time::Instant::now();
+    let mut first = true;
+    let mut k_sample = 0;
+    while done < n_steps {
+        let k = per.min(n_steps - done);
+        if first {
+            sim.run(k, &mut NoHooks).unwrap();
+            first = false;
+        } else {
+            for _ in 0..k {
+                sim.step(&mut NoHooks).unwrap();
+            }
+        }
+        done += k;
+        k_sample += 1;
+        let p = &sim.particles;
+        let n = p.n_local();
+        let xs: Vec<f64> = p.x[..n].iter().map(|x| x.x).collect();
+        let ys: Vec<f64> = p.x[..n].iter().map(|x| x.y).collect();
+        if let Some(d) = &dump {
+            let mut f = std::io::BufWriter::new(
+                std::fs::File::create(format!("{d}/s{k_sample:03}.txt")).unwrap(),
+            );
+            writeln!(
+                f,
+                "# t={} nx={nx} cx={} cy={} rc={}",
+                sim.time, geo.center[0], geo.center[1], geo.radius
+            )
+            .unwrap();
+            for i in 0..n {
+                writeln!(f, "{:.9} {:.9} {}", xs[i], ys[i], p.kind[i]).unwrap();
+            }
+        }
+        let fluid: Vec<usize> = (0..n).filter(|&i| p.kind[i] != 3).collect();
+        let umax = fluid.iter().map(|&i| p.v[i].length()).fold(0.0, f64::max);
+        let urms = (fluid.iter().map(|&i| p.v[i].length_squared()).sum::<f64>()
+            / fluid.len() as f64)
+            .sqrt();
+        let rho_min = fluid
+            .iter()
+            .map(|&i| p.rho[i])
+            .fold(f64::INFINITY, f64::min);
+        let row = match contact_angle_on_circle(&xs, &ys, &p.kind[..n], &params) {
+            Ok(m) => {
+                let side = |k: usize| m.sides[k].map_or(f64::NAN, |c| c.theta_deg);
+                let axis = (m.circle.center[1] - geo.center[1])
+                    .atan2(m.circle.center[0] - geo.center[0])
+                    .to_degrees();
+                println!(
+                    "{:6.3} {:7.2} {:7.2} {:7.2} {:7.1} {:7.1} {:5.1} {umax:7.4} {urms:7.4} {rho_min:8.4}",
+                    sim.time,
+                    m.theta_fit_deg,
+                    side(0),
+                    side(1),
+                    m.contact[0].azimuth_deg,
+                    m.contact[1].azimuth_deg,
+                    axis
+                );
+                [m.theta_fit_deg, side(0), side(1), umax, urms, axis]
+            }
+            Err(e) => {
+                println!("{:6.3}  (no angle: {e}) u_max {umax:.4}", sim.time);
+                [f64::NAN, f64::NAN, f64::NAN, umax, urms, f64::NAN]
+            }
+        };
+        if sim.time >= 0.5 * t_end - 1e-12 {
+            late.push(row);
+        }
+    }
+    let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
+    let sd = |k: usize| {
+        let mean = m(k);
+        (late.iter().map(|r| (r[k] - mean).powi(2)).sum::<f64>() / late.len() as f64).sqrt()
+    };
+    let mx = |k: usize| late.iter().map(|r| r[k]).fold(0.0, f64::max);
+    println!(
+        "RESULT nx={nx} form={form} wall={:?} young={young:.2} start={} fit={:.2}±{:.2} left={:.2}±{:.2} \
+         right={:.2}±{:.2} err_fit={:+.2} axis={:.1} u_max={:.4} (peak {:.4}) u_rms={:.4} \
+         Ca={:.2e} samples={} wall_s={:.0}",
+        case.wall_lattice,
+        case.start_angle,
+        m(0),
+        sd(0),
+        m(1),
+        sd(1),
+        m(2),
+        sd(2),
+        m(0) - young,
+        m(5),
+        m(3),
+        mx(3),
+        m(4),
+        0.05 * m(3) / gd,
+        late.len(),
+        t0.elapsed().as_secs_f64()
+    );
+}

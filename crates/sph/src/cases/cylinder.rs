@@ -1,0 +1,335 @@
+//! A droplet on a curved wall: the lecture's wetting set-up (docs/wetting.md) with the flat
+//! walls replaced by a rigid disc (the cross-section of a cylinder) in a fully periodic box.
+//!
+//! Geometry (2-D): box `[0, L]²` periodic, `lattice sq dx origin 0.5 0.5` (dx = 1/nx,
+//! h = 3dx); a wall disc of radius `R_c` (type 3) centred at `(L/2, 0.4 L)`; gas (type 1)
+//! everywhere else; a droplet (type 2): the lattice points outside the disc inside a circle of
+//! radius `R` whose centre lies on the vertical line through the disc centre, at the distance
+//! `D` that makes it meet the disc at `start_angle` (law of cosines,
+//! `D² = R_c² + R² − 2 R_c R cos θ₀`), `R` chosen so that the droplet's area (the part of that
+//! circle outside the disc) is `drop_area`. Only the wall particles within `h + dx` of the
+//! disc's surface are created (the kernel of a fluid particle reaches `h` into the wall; the
+//! wall density is held at ρ₀ by the rigid-wall model, so deeper particles are never seen).
+//!
+//! Physics as [`super::wetting`]: ρ = 1, c = 10 (default), η = 0.05, γ = 1, p_b = 0 for all
+//! types; the wall held by `fix setforce 0 0 0` (group "wall"), which makes it a rigid wall of
+//! the corrected model; wall wetting by pair tensions or by the angle input
+//! (`sph/contactangle`); dt from the viscous, capillary (largest α) and acoustic limits.
+//! Without gravity the equilibrium is a circular arc meeting the cylinder at Young's angle.
+
+use super::{multiphase_stack_with, Phase, WallModel};
+use crate::fixes::{Fix, NamedFix, Value};
+use crate::forcefield::Coeff;
+use crate::lattice::{Lattice, LatticeStyle};
+use crate::physics::StyleKind;
+use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
+use std::f64::consts::PI;
+
+/// The set-up of [`droplet_on_cylinder`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CylinderCase {
+    /// Wall model (default: the angle input θ = 90°, α_gd = 1).
+    pub wall: WallModel,
+    /// Use `sph/surfacetension/reference` (the reference's exact stress) (default: false).
+    pub reference: bool,
+    /// Radius `R_c` of the cylinder (the wall surface) (default: 0.2).
+    pub cylinder_radius: f64,
+    /// Area of the droplet (default: π 0.1875²/2, the lecture's initial half-disc).
+    pub drop_area: f64,
+    /// Angle (degrees, through the droplet) at which the initial droplet circle meets the
+    /// cylinder (default: 90°, as the lecture's half-disc on a flat wall).
+    pub start_angle: f64,
+    /// Sound speed of every phase (default: 10).
+    pub c0: f64,
+    /// Side `L` of the periodic box (default: 1).
+    pub side: f64,
+    /// How the wall particles are placed (default: [`WallLattice::Square`]).
+    pub wall_lattice: WallLattice,
+}
+
+/// Where the wall particles of [`droplet_on_cylinder`] sit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum WallLattice {
+    /// The square lattice sites inside the disc (as a script's `region cylinder` +
+    /// `create_atoms` builds it): the surface is a staircase whose steps are irregular along
+    /// the circle (default).
+    #[default]
+    Square,
+    /// Concentric rings at radii `R_c − (k + ½)dx`, `k = 0, 1, …` (as deep as the square
+    /// wall), `round(2π r_k/dx)` particles each (staggered by half a spacing from ring to
+    /// ring), mass ρ₀ × the ring area per particle: a wall whose surface is a smooth circle
+    /// (the fluid stays on the square lattice).
+    Rings,
+}
+
+impl Default for CylinderCase {
+    fn default() -> Self {
+        CylinderCase {
+            wall: WallModel::Angle {
+                theta: 90.0,
+                gd: 1.0,
+            },
+            reference: false,
+            cylinder_radius: 0.2,
+            drop_area: 0.5 * PI * 0.1875 * 0.1875,
+            start_angle: 90.0,
+            c0: 10.0,
+            side: 1.0,
+            wall_lattice: WallLattice::Square,
+        }
+    }
+}
+
+/// The geometry that [`droplet_on_cylinder`] built (for the measurement).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CylinderGeometry {
+    /// Centre of the cylinder.
+    pub center: [f64; 2],
+    /// Radius of the wall surface (the radius the disc of wall particles was cut with).
+    pub radius: f64,
+    /// Lattice spacing.
+    pub dx: f64,
+    /// Centre of the initial droplet circle.
+    pub drop_center: [f64; 2],
+    /// Radius of the initial droplet circle.
+    pub drop_radius: f64,
+    /// Number of droplet particles.
+    pub drop_particles: usize,
+}
+
+/// Area of the intersection of two discs of radii `r1`, `r2` whose centres are `d` apart.
+pub fn lens_area(r1: f64, r2: f64, d: f64) -> f64 {
+    if d >= r1 + r2 {
+        return 0.0;
+    }
+    if d <= (r1 - r2).abs() {
+        return PI * r1.min(r2).powi(2);
+    }
+    let a1 = ((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1))
+        .clamp(-1.0, 1.0)
+        .acos();
+    let a2 = ((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2))
+        .clamp(-1.0, 1.0)
+        .acos();
+    let k = ((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2)).max(0.0);
+    r1 * r1 * a1 + r2 * r2 * a2 - 0.5 * k.sqrt()
+}
+
+/// The droplet circle of area `area` outside a cylinder of radius `rc` that meets it at
+/// `theta_deg` (through the droplet): returns its radius R and the distance D of its centre
+/// from the cylinder's, `D² = R_c² + R² − 2 R_c R cos θ`. The area `πR² − lens(R, R_c, D)`
+/// grows with R at fixed θ, so R is found by bisection.
+pub fn drop_on_circle(rc: f64, theta_deg: f64, area: f64) -> (f64, f64) {
+    assert!(
+        theta_deg > 0.0 && theta_deg < 180.0 && rc > 0.0 && area > 0.0,
+        "droplet on a cylinder: angle {theta_deg}° outside (0°, 180°) or non-positive size"
+    );
+    let c = theta_deg.to_radians().cos();
+    let dist = |r: f64| (rc * rc + r * r - 2.0 * rc * r * c).max(0.0).sqrt();
+    let outside = |r: f64| PI * r * r - lens_area(r, rc, dist(r));
+    let (mut lo, mut hi) = (0.0, (area / PI).sqrt() + 2.0 * rc);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if outside(mid) < area {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let r = 0.5 * (lo + hi);
+    (r, dist(r))
+}
+
+/// A droplet sitting on a rigid cylinder in a periodic box (module doc). Returns the
+/// simulation and the geometry.
+pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, CylinderGeometry) {
+    let dx = case.side / nx as f64;
+    let h = 3.0 * dx;
+    let side = case.side;
+    let domain = Domain::new(
+        2,
+        DVec3::new(0.0, 0.0, -1e-3),
+        DVec3::new(side, side, 1e-3),
+        [Boundary::Periodic; 3],
+    );
+    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
+    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
+    lat.origin = [0.5, 0.5, 0.0];
+    let rc = case.cylinder_radius;
+    let center = [0.5 * side, 0.4 * side];
+    let (rd, dist) = drop_on_circle(rc, case.start_angle, case.drop_area);
+    let drop_center = [center[0], center[1] + dist];
+    let wall_bit = sim.groups.find_or_create("wall").expect("group");
+    let fluid_bit = sim.groups.find_or_create("fluid").expect("group");
+    let mut drops = 0;
+    for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
+        let r = (x.x - center[0]).hypot(x.y - center[1]);
+        let kind = if r < rc {
+            if r < rc - h - dx || case.wall_lattice == WallLattice::Rings {
+                continue; // beyond the kernel's reach from the fluid, or a ring wall
+            }
+            3
+        } else if (x.x - drop_center[0]).hypot(x.y - drop_center[1]) < rd {
+            drops += 1;
+            2
+        } else {
+            1
+        };
+        let mut p = ParticleInit::new(x, kind, 0);
+        p.rho = 1.0;
+        p.mass = dx * dx;
+        sim.add_particle(p).expect("valid particle");
+    }
+    if case.wall_lattice == WallLattice::Rings {
+        let mut k = 0;
+        while (k as f64 + 0.5) * dx < h + dx {
+            let r = rc - (k as f64 + 0.5) * dx;
+            let n = (2.0 * PI * r / dx).round().max(3.0) as usize;
+            let stagger = 0.5 * (k % 2) as f64;
+            for m in 0..n {
+                let phi = 2.0 * PI * (m as f64 + stagger) / n as f64;
+                let x = DVec3::new(center[0] + r * phi.cos(), center[1] + r * phi.sin(), 0.0);
+                let mut p = ParticleInit::new(x, 3, 0);
+                p.rho = 1.0;
+                p.mass = 2.0 * PI * r * dx / n as f64;
+                sim.add_particle(p).expect("valid particle");
+            }
+            k += 1;
+        }
+    }
+    for i in 0..sim.particles.n_local() {
+        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
+            wall_bit
+        } else {
+            fluid_bit
+        };
+    }
+    let ph = Phase {
+        rho0: 1.0,
+        c0: case.c0,
+        eta: 0.05,
+        gamma: 1.0,
+        pb: 0.0,
+    };
+    let (gd, gw, dw) = match case.wall {
+        WallModel::Tensions { gd, gw, dw } => (gd, gw, dw),
+        WallModel::Angle { gd, .. } => (gd, 0.0, 0.0),
+    };
+    let a = vec![
+        vec![0.0; 4],
+        vec![0.0, 0.0, gd, gw],
+        vec![0.0, gd, 0.0, dw],
+        vec![0.0, gw, dw, 0.0],
+    ];
+    let surface = if case.reference {
+        StyleKind::SurfaceTensionReference
+    } else {
+        StyleKind::SurfaceTension
+    };
+    let angle = match case.wall {
+        WallModel::Angle { theta, .. } => Some(theta),
+        WallModel::Tensions { .. } => None,
+    };
+    multiphase_stack_with(&mut sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
+    let mut tmax = gd.max(gw).max(dw);
+    if let Some(theta) = angle {
+        let ff = sim.forcefield.as_mut().expect("force field");
+        ff.set_coeff(
+            StyleKind::ContactAngle,
+            2,
+            3,
+            Coeff::ContactAngle { theta, against: 1 },
+        )
+        .expect("valid contact angle");
+        tmax = gd;
+    }
+    // the wall is held as the reference's scripts hold theirs, so the rigid-wall model finds it
+    sim.add_fix(NamedFix {
+        id: "wall".into(),
+        group: wall_bit,
+        fix: Fix::SetForce {
+            f: [Some(Value::Const(0.0)); 3],
+            region: None,
+        },
+    });
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group: 1,
+        fix: Fix::Meso,
+    });
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, 1.0, 0.05),
+        timestep::capillary(dx, 1.0, tmax),
+        timestep::acoustic(dx, case.c0),
+    ]);
+    (
+        sim,
+        CylinderGeometry {
+            center,
+            radius: rc,
+            dx,
+            drop_center,
+            drop_radius: rd,
+            drop_particles: drops,
+        },
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn droplet_circle_has_the_area_and_the_angle() {
+        let rc = 0.2;
+        let area = 0.5 * PI * 0.1875f64.powi(2);
+        for theta in [20.0, 60.0, 90.0, 120.0, 160.0] {
+            let (r, d) = drop_on_circle(rc, theta, area);
+            let out = PI * r * r - lens_area(r, rc, d);
+            assert!((out - area).abs() < 1e-12, "{theta}: {out}");
+            let cos = (rc * rc + r * r - d * d) / (2.0 * rc * r);
+            assert!((cos.acos().to_degrees() - theta).abs() < 1e-9);
+        }
+        // lens: half-overlap of two unit discs one radius apart is 2π/3 − √3/2
+        let l = lens_area(1.0, 1.0, 1.0);
+        assert!((l - (2.0 * PI / 3.0 - 0.75f64.sqrt())).abs() < 1e-12);
+    }
+
+    #[test]
+    fn wall_is_a_held_ring_and_the_droplet_has_its_area() {
+        let nx = 60;
+        let (mut sim, g) = droplet_on_cylinder(nx, &CylinderCase::default());
+        let p = &sim.particles;
+        let dx = g.dx;
+        for i in 0..p.n_local() {
+            let r = (p.x[i].x - g.center[0]).hypot(p.x[i].y - g.center[1]);
+            match p.kind[i] {
+                3 => assert!(r < g.radius && r >= g.radius - 4.0 * dx),
+                _ => assert!(r >= g.radius),
+            }
+        }
+        let area = g.drop_particles as f64 * dx * dx;
+        assert!((area / CylinderCase::default().drop_area - 1.0).abs() < 0.03);
+        sim.run(0, &mut crate::NoHooks).unwrap();
+        let ff = sim.forcefield.as_ref().unwrap();
+        assert_eq!(ff.rigid_types(), &[false, false, false, true]);
+        // the ring wall: particles on circles inside R_c, the same wall area per depth
+        let case = CylinderCase {
+            wall_lattice: WallLattice::Rings,
+            ..CylinderCase::default()
+        };
+        let (sim, g) = droplet_on_cylinder(nx, &case);
+        let p = &sim.particles;
+        let mut wall_area = 0.0;
+        for i in 0..p.n_local() {
+            if p.kind[i] == 3 {
+                let r = (p.x[i].x - g.center[0]).hypot(p.x[i].y - g.center[1]);
+                let k = (g.radius - r) / dx - 0.5;
+                assert!((k - k.round()).abs() < 1e-6 && (-1e-6..4.0).contains(&k), "{k}");
+                wall_area += p.mass[i];
+            }
+        }
+        let ring = PI * (g.radius.powi(2) - (g.radius - 4.0 * dx).powi(2));
+        assert!((wall_area / ring - 1.0).abs() < 1e-12, "{wall_area} {ring}");
+    }
+}
