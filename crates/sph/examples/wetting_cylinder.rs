@@ -14,6 +14,8 @@
 //! circle fitted to each half of the interface, the azimuths of the two contact points and of
 //! the droplet axis (from the cylinder centre, degrees from +x), the largest and RMS fluid
 //! speeds; at the end a RESULT line with the means ± standard deviations over the second half.
+//! `diag=1` also prints, at the start and at the end, how the rigid-wall model sees the wall
+//! from the fluid particles next to it ([`wall_view`]).
 use meniscus_analysis::contact_angle_curved::{
     contact_angle_on_circle, CircularWall, CurvedParams,
 };
@@ -21,6 +23,83 @@ use sph::cases::cylinder::{droplet_on_cylinder, CylinderCase, WallLattice};
 use sph::cases::WallModel;
 use sph::*;
 use std::io::Write;
+
+/// How the rigid-wall model sees the wall from each fluid particle within the band
+/// `d < D = h − dx` of the true surface (the particles that get a contact-line force): the
+/// model's wall normal `n_w` (unit wall colour gradient, Hu & Adams weights, quintic kernel)
+/// against the true radial normal, its distance `d = min_j n_w·(x_i − x_j) − s_j/2` against
+/// the true `|x_i − C| − R_c`, and the tangential part of `Σ_j V_j ∇W_ij` over the wall
+/// particles (which the fluid's pressure turns into a force along the wall) relative to its
+/// normal part. Prints rms and largest values and the band sum `Σ χ V` against the continuum
+/// `∫χ dA = 2π (R_c D/2 + D²/6)`.
+fn wall_view(sim: &Simulation, center: [f64; 2], rc: f64, dx: f64, label: &str) {
+    let h = 3.0 * dx;
+    let depth = h - dx;
+    let kernel = Kernel::Quintic.in_dim(2);
+    let p = &sim.particles;
+    let n = p.n_local();
+    let walls: Vec<usize> = (0..n).filter(|&i| p.kind[i] == 3).collect();
+    let (mut da, mut dd, mut tang) = (Vec::new(), Vec::new(), Vec::new());
+    let mut band = 0.0;
+    for i in (0..n).filter(|&i| p.kind[i] != 3) {
+        let xi = p.x[i];
+        let (rx, ry) = (xi.x - center[0], xi.y - center[1]);
+        let r = rx.hypot(ry);
+        let d_true = r - rc;
+        if d_true >= depth {
+            continue;
+        }
+        let vi = p.mass[i] / p.rho[i];
+        let (mut g, mut sum_grad) = (DVec3::ZERO, DVec3::ZERO);
+        for &j in &walls {
+            let e = xi - p.x[j];
+            let rij = e.length();
+            if rij >= h || rij == 0.0 {
+                continue;
+            }
+            let vj = p.mass[j] / p.rho[j];
+            let f = kernel.dw(rij, h) / rij; // ∂W/∂r / r ≤ 0
+            g += (-vj * vj / vi * f) * e;
+            sum_grad += (vj * f) * e;
+        }
+        if g == DVec3::ZERO {
+            continue;
+        }
+        let nw = g.normalize();
+        let nt = DVec3::new(rx / r, ry / r, 0.0);
+        let mut dist = f64::INFINITY;
+        for &j in &walls {
+            let e = xi - p.x[j];
+            if e.length() < h {
+                let s = (p.mass[j] / p.rho[j]).sqrt();
+                dist = dist.min(nw.dot(e) - 0.5 * s);
+            }
+        }
+        da.push(nw.cross(nt).z.atan2(nw.dot(nt)).to_degrees());
+        dd.push((dist - d_true) / dx);
+        let t = DVec3::new(-nt.y, nt.x, 0.0);
+        tang.push(t.dot(sum_grad) / nt.dot(sum_grad).abs());
+        band += (1.0 - dist.max(0.0) / depth).max(0.0) * vi;
+    }
+    let rms = |v: &[f64]| (v.iter().map(|a| a * a).sum::<f64>() / v.len() as f64).sqrt();
+    let amax = |v: &[f64]| v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let ideal = 2.0 * std::f64::consts::PI * (rc * depth / 2.0 + depth * depth / 6.0);
+    println!(
+        "WALLVIEW {label}: {} band particles; n_w error rms {:.2}° max {:.2}°; d − d_true mean \
+         {:+.3}dx rms {:.3}dx max {:.3}dx; tangential/normal Σ V∇W rms {:.3} max {:.3}; \
+         band Σ χV / ∫χ dA = {:.3}",
+        da.len(),
+        rms(&da),
+        amax(&da),
+        mean(&dd),
+        rms(&dd),
+        amax(&dd),
+        rms(&tang),
+        amax(&tang),
+        band / ideal
+    );
+}
 
 fn main() {
     let mut kv = std::collections::HashMap::new();
@@ -61,6 +140,10 @@ fn main() {
         std::fs::create_dir_all(d).unwrap();
     }
     let (mut sim, geo) = droplet_on_cylinder(nx, &case);
+    let diag = kv.contains_key("diag");
+    if diag {
+        wall_view(&sim, geo.center, geo.radius, geo.dx, "start");
+    }
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples as u64).max(1);
     println!(
@@ -152,6 +235,9 @@ fn main() {
         if sim.time >= 0.5 * t_end - 1e-12 {
             late.push(row);
         }
+    }
+    if diag {
+        wall_view(&sim, geo.center, geo.radius, geo.dx, "end");
     }
     let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
     let sd = |k: usize| {

@@ -325,7 +325,10 @@ mod tests {
             if p.kind[i] == 3 {
                 let r = (p.x[i].x - g.center[0]).hypot(p.x[i].y - g.center[1]);
                 let k = (g.radius - r) / dx - 0.5;
-                assert!((k - k.round()).abs() < 1e-6 && (-1e-6..4.0).contains(&k), "{k}");
+                assert!(
+                    (k - k.round()).abs() < 1e-6 && (-1e-6..4.0).contains(&k),
+                    "{k}"
+                );
                 wall_area += p.mass[i];
             }
         }
