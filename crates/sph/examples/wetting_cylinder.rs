@@ -14,12 +14,17 @@
 //! circle fitted to each half of the interface, the azimuths of the two contact points and of
 //! the droplet axis (from the cylinder centre, degrees from +x), the largest and RMS fluid
 //! speeds; at the end a RESULT line with the means ± standard deviations over the second half.
-//! `diag=1` also prints, at the start and at the end, how the rigid-wall model sees the wall
+//! `geom=tilted lx=2 ly=1`: instead of the cylinder, a half-disc droplet on a flat lattice-cut
+//! wall along the box diagonal, tilted by atan(ly/lx) (measured with the flat-wall analysis
+//! in the wall's frame). `diag=1` also prints, at the start and at the end, how the rigid-wall model sees the wall
 //! from the fluid particles next to it ([`wall_view`]).
+use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use meniscus_analysis::contact_angle_curved::{
     contact_angle_on_circle, CircularWall, CurvedParams,
 };
-use sph::cases::cylinder::{droplet_on_cylinder, CylinderCase, WallLattice};
+use sph::cases::cylinder::{
+    droplet_on_cylinder, droplet_on_tilted_wall, CylinderCase, TiltedCase, WallLattice,
+};
 use sph::cases::WallModel;
 use sph::*;
 use std::io::Write;
@@ -28,11 +33,25 @@ use std::io::Write;
 /// `d < D = h − dx` of the true surface (the particles that get a contact-line force): the
 /// model's wall normal `n_w` (unit wall colour gradient, Hu & Adams weights, quintic kernel)
 /// against the true radial normal, its distance `d = min_j n_w·(x_i − x_j) − s_j/2` against
-/// the true `|x_i − C| − R_c`, and the tangential part of `Σ_j V_j ∇W_ij` over the wall
-/// particles (which the fluid's pressure turns into a force along the wall) relative to its
-/// normal part. Prints rms and largest values and the band sum `Σ χ V` against the continuum
-/// `∫χ dA = 2π (R_c D/2 + D²/6)`.
-fn wall_view(sim: &Simulation, center: [f64; 2], rc: f64, dx: f64, label: &str) {
+/// the true distance (`truth(x)` gives the true unit normal and distance), and the tangential
+/// part of `Σ_j V_j ∇W_ij` over the wall particles (which the fluid's pressure turns into a
+/// force along the wall) relative to its normal part. Prints rms and largest values and the
+/// band sum `Σ χ V` against the continuum `ideal` = `∫χ dA` (cylinder:
+/// `2π (R_c D/2 + D²/6)`; flat: `D/2` per unit length of surface).
+fn wall_view(
+    sim: &Simulation,
+    dx: f64,
+    truth: impl Fn(DVec3) -> (DVec3, f64),
+    ideal: f64,
+    box_len: [f64; 2],
+    label: &str,
+) {
+    // minimum image in the periodic box
+    let image = |mut e: DVec3| {
+        e.x -= box_len[0] * (e.x / box_len[0]).round();
+        e.y -= box_len[1] * (e.y / box_len[1]).round();
+        e
+    };
     let h = 3.0 * dx;
     let depth = h - dx;
     let kernel = Kernel::Quintic.in_dim(2);
@@ -43,16 +62,14 @@ fn wall_view(sim: &Simulation, center: [f64; 2], rc: f64, dx: f64, label: &str) 
     let mut band = 0.0;
     for i in (0..n).filter(|&i| p.kind[i] != 3) {
         let xi = p.x[i];
-        let (rx, ry) = (xi.x - center[0], xi.y - center[1]);
-        let r = rx.hypot(ry);
-        let d_true = r - rc;
+        let (nt, d_true) = truth(xi);
         if d_true >= depth {
             continue;
         }
         let vi = p.mass[i] / p.rho[i];
         let (mut g, mut sum_grad) = (DVec3::ZERO, DVec3::ZERO);
         for &j in &walls {
-            let e = xi - p.x[j];
+            let e = image(xi - p.x[j]);
             let rij = e.length();
             if rij >= h || rij == 0.0 {
                 continue;
@@ -66,10 +83,9 @@ fn wall_view(sim: &Simulation, center: [f64; 2], rc: f64, dx: f64, label: &str) 
             continue;
         }
         let nw = g.normalize();
-        let nt = DVec3::new(rx / r, ry / r, 0.0);
         let mut dist = f64::INFINITY;
         for &j in &walls {
-            let e = xi - p.x[j];
+            let e = image(xi - p.x[j]);
             if e.length() < h {
                 let s = (p.mass[j] / p.rho[j]).sqrt();
                 dist = dist.min(nw.dot(e) - 0.5 * s);
@@ -84,7 +100,6 @@ fn wall_view(sim: &Simulation, center: [f64; 2], rc: f64, dx: f64, label: &str) 
     let rms = |v: &[f64]| (v.iter().map(|a| a * a).sum::<f64>() / v.len() as f64).sqrt();
     let amax = |v: &[f64]| v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let ideal = 2.0 * std::f64::consts::PI * (rc * depth / 2.0 + depth * depth / 6.0);
     println!(
         "WALLVIEW {label}: {} band particles; n_w error rms {:.2}° max {:.2}°; d − d_true mean \
          {:+.3}dx rms {:.3}dx max {:.3}dx; tangential/normal Σ V∇W rms {:.3} max {:.3}; \
@@ -139,10 +154,32 @@ fn main() {
     if let Some(d) = &dump {
         std::fs::create_dir_all(d).unwrap();
     }
+    if kv.get("geom").map(String::as_str) == Some("tilted") {
+        let lx = num("lx", 2.0);
+        let ly = num("ly", 1.0);
+        tilted(
+            nx,
+            t_end,
+            samples,
+            wall,
+            young,
+            [lx, ly],
+            case.c0,
+            kv.contains_key("diag"),
+        );
+        return;
+    }
     let (mut sim, geo) = droplet_on_cylinder(nx, &case);
     let diag = kv.contains_key("diag");
+    let (c, rc, depth) = (geo.center, geo.radius, 2.0 * geo.dx);
+    let truth = |x: DVec3| {
+        let (rx, ry) = (x.x - c[0], x.y - c[1]);
+        let r = rx.hypot(ry);
+        (DVec3::new(rx / r, ry / r, 0.0), r - rc)
+    };
+    let ideal = 2.0 * std::f64::consts::PI * (rc * depth / 2.0 + depth * depth / 6.0);
     if diag {
-        wall_view(&sim, geo.center, geo.radius, geo.dx, "start");
+        wall_view(&sim, geo.dx, truth, ideal, [case.side; 2], "start");
     }
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples as u64).max(1);
@@ -237,7 +274,7 @@ fn main() {
         }
     }
     if diag {
-        wall_view(&sim, geo.center, geo.radius, geo.dx, "end");
+        wall_view(&sim, geo.dx, truth, ideal, [case.side; 2], "end");
     }
     let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
     let sd = |k: usize| {
@@ -263,6 +300,120 @@ fn main() {
         mx(3),
         m(4),
         0.05 * m(3) / gd,
+        late.len(),
+        t0.elapsed().as_secs_f64()
+    );
+}
+
+/// The flat wall tilted by `atan(L_y/L_x)` (`geom=tilted lx=2 ly=1`): the flat-wall
+/// measurement (meniscus-analysis `contact_angle`) in the wall's frame.
+#[allow(clippy::too_many_arguments)]
+fn tilted(
+    nx: usize,
+    t_end: f64,
+    samples: usize,
+    wall: WallModel,
+    young: f64,
+    box_size: [f64; 2],
+    c0: f64,
+    diag: bool,
+) {
+    let case = TiltedCase {
+        wall,
+        box_size,
+        c0,
+        ..TiltedCase::default()
+    };
+    let (mut sim, geo) = droplet_on_tilted_wall(nx, &case);
+    let [lx, ly] = box_size;
+    let period = lx * ly / lx.hypot(ly);
+    let thick = 5.0 * geo.dx;
+    let (o, t, nrm) = (geo.origin, geo.tangent, geo.normal);
+    // wall frame: x' along the wall, y' along the normal, from the surface point `origin`
+    // (minimum image in the periodic box)
+    let frame = |x: DVec3| {
+        let mut e = [x.x - o[0], x.y - o[1]];
+        for (k, l) in [lx, ly].into_iter().enumerate() {
+            e[k] -= l * (e[k] / l).round();
+        }
+        (t[0] * e[0] + t[1] * e[1], nrm[0] * e[0] + nrm[1] * e[1])
+    };
+    let truth = |x: DVec3| {
+        let s = (nrm[0] * (x.x - o[0]) + nrm[1] * (x.y - o[1])).rem_euclid(period);
+        let n = DVec3::new(nrm[0], nrm[1], 0.0);
+        let below = period - thick - s;
+        if s <= below {
+            (n, s)
+        } else {
+            (-n, below)
+        }
+    };
+    let depth = 2.0 * geo.dx;
+    let ideal = 2.0 * (0.5 * depth) * lx.hypot(ly);
+    let tilt = ly.atan2(lx).to_degrees();
+    println!(
+        "nx={nx} tilted wall {tilt:.2}° box {lx}x{ly} wall={wall:?} young={young:.2} dt={:.4e} \
+         particles={}",
+        sim.dt,
+        sim.particles.n_local()
+    );
+    if diag {
+        wall_view(&sim, geo.dx, truth, ideal, box_size, "start");
+    }
+    let n_steps = (t_end / sim.dt).round() as u64;
+    let per = (n_steps / samples as u64).max(1);
+    println!("     t    fit°    cap°   u_max");
+    let mut params = ContactAngleParams::new(2u32, geo.dx, WallSurface::Height(0.0));
+    params.wall_type = Some(3);
+    let (mut done, mut first) = (0, true);
+    let mut late: Vec<[f64; 3]> = Vec::new();
+    let t0 = std::time::Instant::now();
+    while done < n_steps {
+        let k = per.min(n_steps - done);
+        if first {
+            sim.run(k, &mut NoHooks).unwrap();
+            first = false;
+        } else {
+            for _ in 0..k {
+                sim.step(&mut NoHooks).unwrap();
+            }
+        }
+        done += k;
+        let p = &sim.particles;
+        let n = p.n_local();
+        let (xs, ys): (Vec<f64>, Vec<f64>) = p.x[..n].iter().map(|&x| frame(x)).unzip();
+        let umax = (0..n)
+            .filter(|&i| p.kind[i] != 3)
+            .map(|i| p.v[i].length())
+            .fold(0.0, f64::max);
+        let (fit, cap) = match contact_angle(&xs, &ys, &p.kind[..n], &params) {
+            Ok(ca) => (ca.theta_fit_deg, ca.theta_cap_deg),
+            Err(e) => {
+                println!("   (no angle: {e})");
+                (f64::NAN, f64::NAN)
+            }
+        };
+        println!("{:6.3} {fit:7.2} {cap:7.2} {umax:7.4}", sim.time);
+        if sim.time >= 0.5 * t_end - 1e-12 {
+            late.push([fit, cap, umax]);
+        }
+    }
+    if diag {
+        wall_view(&sim, geo.dx, truth, ideal, box_size, "end");
+    }
+    let m = |k: usize| late.iter().map(|r| r[k]).sum::<f64>() / late.len() as f64;
+    let sd = |k: usize| {
+        let mean = m(k);
+        (late.iter().map(|r| (r[k] - mean).powi(2)).sum::<f64>() / late.len() as f64).sqrt()
+    };
+    println!(
+        "RESULT nx={nx} tilted={tilt:.2} young={young:.2} fit={:.2}±{:.2} cap={:.2} \
+         err_fit={:+.2} u_max={:.4} samples={} wall_s={:.0}",
+        m(0),
+        sd(0),
+        m(1),
+        m(0) - young,
+        m(2),
         late.len(),
         t0.elapsed().as_secs_f64()
     );

@@ -204,14 +204,39 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
             fluid_bit
         };
     }
+    install_physics(&mut sim, case.wall, case.reference, case.c0, dx, wall_bit);
+    (
+        sim,
+        CylinderGeometry {
+            center,
+            radius: rc,
+            dx,
+            drop_center,
+            drop_radius: rd,
+            drop_particles: drops,
+        },
+    )
+}
+
+/// The phases, tensions, wall fix, integrator and time step shared by the cases of this
+/// module (as [`super::wetting`]).
+fn install_physics(
+    sim: &mut Simulation,
+    wall: WallModel,
+    reference: bool,
+    c0: f64,
+    dx: f64,
+    wall_bit: u32,
+) {
+    let h = 3.0 * dx;
     let ph = Phase {
         rho0: 1.0,
-        c0: case.c0,
+        c0,
         eta: 0.05,
         gamma: 1.0,
         pb: 0.0,
     };
-    let (gd, gw, dw) = match case.wall {
+    let (gd, gw, dw) = match wall {
         WallModel::Tensions { gd, gw, dw } => (gd, gw, dw),
         WallModel::Angle { gd, .. } => (gd, 0.0, 0.0),
     };
@@ -221,16 +246,16 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
         vec![0.0, gd, 0.0, dw],
         vec![0.0, gw, dw, 0.0],
     ];
-    let surface = if case.reference {
+    let surface = if reference {
         StyleKind::SurfaceTensionReference
     } else {
         StyleKind::SurfaceTension
     };
-    let angle = match case.wall {
+    let angle = match wall {
         WallModel::Angle { theta, .. } => Some(theta),
         WallModel::Tensions { .. } => None,
     };
-    multiphase_stack_with(&mut sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
+    multiphase_stack_with(sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
     let mut tmax = gd.max(gw).max(dw);
     if let Some(theta) = angle {
         let ff = sim.forcefield.as_mut().expect("force field");
@@ -260,17 +285,109 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
     sim.dt = timestep::min_of(&[
         timestep::viscous(dx, 1.0, 0.05),
         timestep::capillary(dx, 1.0, tmax),
-        timestep::acoustic(dx, case.c0),
+        timestep::acoustic(dx, c0),
     ]);
+}
+
+/// The set-up of [`droplet_on_tilted_wall`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TiltedCase {
+    /// Wall model (default: the angle input θ = 90°, α_gd = 1).
+    pub wall: WallModel,
+    /// Box `[0, L_x] × [0, L_y]` (periodic); the wall runs along the box diagonal `(L_x, L_y)`,
+    /// tilted by `atan(L_y/L_x)` (default: 2 × 1, 26.57°: a staircase of period √5 dx;
+    /// 1 × 1 gives 45°, where the lattice is symmetric about the wall line).
+    pub box_size: [f64; 2],
+    /// Radius of the initial half-disc droplet centred on the wall surface (default: 0.1875).
+    pub radius: f64,
+    /// Sound speed of every phase (default: 10).
+    pub c0: f64,
+}
+
+impl Default for TiltedCase {
+    fn default() -> Self {
+        TiltedCase {
+            wall: WallModel::Angle {
+                theta: 90.0,
+                gd: 1.0,
+            },
+            box_size: [2.0, 1.0],
+            radius: 0.1875,
+            c0: 10.0,
+        }
+    }
+}
+
+/// The geometry that [`droplet_on_tilted_wall`] built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TiltedGeometry {
+    /// A point on the wall surface (the centre of the initial half-disc).
+    pub origin: [f64; 2],
+    /// Unit vector along the wall.
+    pub tangent: [f64; 2],
+    /// Unit wall normal, into the fluid.
+    pub normal: [f64; 2],
+    /// Lattice spacing.
+    pub dx: f64,
+}
+
+/// A half-disc droplet on a flat wall tilted by `atan(L_y/L_x)` against the lattice, in a
+/// periodic box (the wall slab, one per box, runs along the box diagonal): the wall is the
+/// lattice sites within `h + 2dx` below the surface line, i.e. the staircase a script's
+/// `region prism`/`create_atoms` would give; the rest as [`droplet_on_cylinder`].
+pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, TiltedGeometry) {
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let [lx, ly] = case.box_size;
+    let domain = Domain::new(
+        2,
+        DVec3::new(0.0, 0.0, -1e-3),
+        DVec3::new(lx, ly, 1e-3),
+        [Boundary::Periodic; 3],
+    );
+    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
+    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
+    lat.origin = [0.5, 0.5, 0.0];
+    let len = lx.hypot(ly);
+    let tangent = [lx / len, ly / len];
+    let normal = [-tangent[1], tangent[0]];
+    // the surface line through the box centre (offset by a fraction of dx from the lattice)
+    let origin = [0.5 * lx + 0.23 * dx, 0.5 * ly];
+    // distance between the wall's periodic copies along the normal
+    let period = lx * ly / len;
+    let thick = h + 2.0 * dx;
+    let wall_bit = sim.groups.find_or_create("wall").expect("group");
+    let fluid_bit = sim.groups.find_or_create("fluid").expect("group");
+    for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
+        let (ex, ey) = (x.x - origin[0], x.y - origin[1]);
+        let s = (normal[0] * ex + normal[1] * ey).rem_euclid(period);
+        let kind = if s > period - thick {
+            3
+        } else if ex.hypot(ey) < case.radius && s < 0.5 * period {
+            2
+        } else {
+            1
+        };
+        let mut p = ParticleInit::new(x, kind, 0);
+        p.rho = 1.0;
+        p.mass = dx * dx;
+        sim.add_particle(p).expect("valid particle");
+    }
+    for i in 0..sim.particles.n_local() {
+        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
+            wall_bit
+        } else {
+            fluid_bit
+        };
+    }
+    install_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit);
     (
         sim,
-        CylinderGeometry {
-            center,
-            radius: rc,
+        TiltedGeometry {
+            origin,
+            tangent,
+            normal,
             dx,
-            drop_center,
-            drop_radius: rd,
-            drop_particles: drops,
         },
     )
 }
@@ -334,5 +451,37 @@ mod tests {
         }
         let ring = PI * (g.radius.powi(2) - (g.radius - 4.0 * dx).powi(2));
         assert!((wall_area / ring - 1.0).abs() < 1e-12, "{wall_area} {ring}");
+    }
+
+    #[test]
+    fn tilted_wall_is_a_periodic_slab_below_the_droplet() {
+        let nx = 60;
+        for box_size in [[2.0, 1.0], [1.0, 1.0]] {
+            let case = TiltedCase {
+                box_size,
+                ..TiltedCase::default()
+            };
+            let (mut sim, g) = droplet_on_tilted_wall(nx, &case);
+            let p = &sim.particles;
+            let [lx, ly] = box_size;
+            let period = lx * ly / lx.hypot(ly);
+            let thick = 5.0 * g.dx;
+            let mut drops = 0;
+            for i in 0..p.n_local() {
+                let (ex, ey) = (p.x[i].x - g.origin[0], p.x[i].y - g.origin[1]);
+                let s = (g.normal[0] * ex + g.normal[1] * ey).rem_euclid(period);
+                assert_eq!(p.kind[i] == 3, s > period - thick, "{:?}", p.x[i]);
+                if p.kind[i] == 2 {
+                    drops += 1;
+                    assert!(ex.hypot(ey) < case.radius && s < 0.5 * period);
+                }
+            }
+            let half_disc = 0.5 * PI * case.radius.powi(2);
+            let area = drops as f64 * g.dx * g.dx;
+            assert!((area / half_disc - 1.0).abs() < 0.05, "{area} {half_disc}");
+            sim.run(0, &mut crate::NoHooks).unwrap();
+            let ff = sim.forcefield.as_ref().unwrap();
+            assert_eq!(ff.rigid_types(), &[false, false, false, true]);
+        }
     }
 }
