@@ -55,6 +55,8 @@ pub struct FusedScratch {
     pub p: Vec<f64>,
     /// Surface stress.
     pub stress: Vec<Sym3>,
+    /// Whether each particle's stress is non-zero (most are zero: away from interfaces).
+    stressed: Vec<bool>,
     /// Position and type packed per particle (pass A).
     xk: Vec<[f64; 4]>,
     /// inv_h, w_norm, f_norm, h² per type pair (pass A).
@@ -98,7 +100,7 @@ pub fn density_and_pairs(
     s.xk.resize(x.len(), [0.0; 4]);
     s.xk.par_iter_mut()
         .zip(x.par_iter().zip(kind.par_iter()))
-        .for_each(|(o, (p, &k))| *o = [p.x, p.y, p.z, k as f64]);
+        .for_each(|(o, (p, &k))| *o = [p.x, p.y, p.z, f64::from_bits(k as u64)]);
     s.small.clear();
     s.small
         .extend(table.iter().map(|e| [e.inv_h, e.w_norm, e.f_norm, e.h2]));
@@ -121,9 +123,11 @@ pub fn density_and_pairs(
         .collect();
     // Position and type packed per particle, and the four numbers pass A needs per type
     // pair, so that each candidate touches one 32-byte record and one small table entry.
+    let wide = kernel_block_dispatch();
     work.into_par_iter()
         .for_each(|(((i0, i1, jrow, frow), cnt), rho)| {
             let base = offsets[i0] as usize;
+            let mut blk = Block::default();
             for i in i0..i1 {
                 let ti = kind[i] as usize;
                 let row = &small[ti * nt1..(ti + 1) * nt1];
@@ -131,19 +135,31 @@ pub fn density_and_pairs(
                 let start = offsets[i] as usize - base;
                 let mut k = start;
                 let mut wsum = 66.0 * row[ti][1];
-                // Branch-free: beyond h (s ≥ 3) the quintic gives w = g = 0, and pairs that do
-                // not interact have inv_h = 1e300, so every candidate is evaluated and the
-                // compaction advances by the accept bit instead of a mispredicted branch.
-                for &j in nl.of(i) {
-                    let [xj, yj, zj, kj] = xk[j as usize];
-                    let [ih, wnorm, fnorm, h2] = row[kj as usize];
-                    let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                    let r2 = dx * dx + dy * dy + dz * dz;
-                    let (w, gs) = quintic(3.0 * r2.sqrt() * ih);
-                    wsum += wnorm * w;
-                    jrow[k] = j;
-                    frow[k] = fnorm * gs;
-                    k += (r2 < h2) as usize;
+                // The row in blocks of BLOCK candidates: gather (positions, type-pair numbers),
+                // then the kernel over the block with no gathers and no branches, so that it
+                // runs in SIMD lanes, then the density sum (in candidate order) and the
+                // compaction by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
+                // and pairs that do not interact have inv_h = 1e300 and h² = 0.
+                for cand in nl.of(i).chunks(BLOCK) {
+                    let m = cand.len();
+                    for (q, &j) in cand.iter().enumerate() {
+                        let [xj, yj, zj, kj] = xk[j as usize];
+                        // the type travels as the bits of the fourth number
+                        let [ih, wnorm, fnorm, h2] = row[kj.to_bits() as usize];
+                        let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                        blk.r2[q] = dx * dx + dy * dy + dz * dz;
+                        blk.ih[q] = ih;
+                        blk.w[q] = wnorm;
+                        blk.f[q] = fnorm;
+                        blk.h2[q] = h2;
+                    }
+                    wide(&mut blk, m);
+                    for q in 0..m {
+                        wsum += blk.w[q];
+                        jrow[k] = cand[q];
+                        frow[k] = blk.f[q];
+                        k += (blk.r2[q] < blk.h2[q]) as usize;
+                    }
                 }
                 cnt[i - i0] = (k - start) as u32;
                 if sum_rho && table[ti * nt1 + ti].rho {
@@ -151,6 +167,63 @@ pub fn density_and_pairs(
                 }
             }
         });
+}
+
+/// Candidates per kernel block of pass A.
+const BLOCK: usize = 64;
+
+/// One block of candidates of pass A: inputs r², 1/h, W and F normalisations, h²; the
+/// kernel overwrites the normalisations with `norm·w(s)` and `norm·g(s)/s`.
+struct Block {
+    r2: [f64; BLOCK],
+    ih: [f64; BLOCK],
+    w: [f64; BLOCK],
+    f: [f64; BLOCK],
+    h2: [f64; BLOCK],
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Block {
+            r2: [0.0; BLOCK],
+            ih: [0.0; BLOCK],
+            w: [0.0; BLOCK],
+            f: [0.0; BLOCK],
+            h2: [0.0; BLOCK],
+        }
+    }
+}
+
+/// `w ← w·w(s)`, `f ← f·g(s)/s` with `s = 3√r²/h` for the first `m` candidates; the loop has
+/// no branch and no gather, so that the compiler vectorises it (sqrt and division are
+/// correctly rounded in every lane width, and no operation is fused, so every version gives
+/// the same bits).
+#[inline(always)]
+fn kernel_block(b: &mut Block, m: usize) {
+    let m = m.min(BLOCK);
+    for q in 0..m {
+        let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * b.ih[q]);
+        b.w[q] *= w;
+        b.f[q] *= gs;
+    }
+}
+
+/// The kernel block compiled for AVX2 (4 lanes instead of SSE2's 2).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn kernel_block_avx2(b: &mut Block, m: usize) {
+    kernel_block(b, m)
+}
+
+/// The widest kernel block this CPU runs (AVX-512 was measured slower than AVX2 here:
+/// 1.94–2.01 s against 1.69–1.77 s for the same 200 steps).
+fn kernel_block_dispatch() -> fn(&mut Block, usize) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return |b, m| unsafe { kernel_block_avx2(b, m) };
+    }
+    kernel_block
 }
 
 /// Per-particle V, p and (after pass B) the surface stress, for owned and ghost particles.
@@ -214,7 +287,21 @@ pub fn colour(
     });
 }
 
+/// Marks the particles whose surface stress is non-zero (after the stresses reached the
+/// ghosts), so that pass C skips the zero ones.
+pub fn mark_stressed(s: &mut FusedScratch) {
+    let FusedScratch {
+        stress, stressed, ..
+    } = s;
+    stressed.resize(stress.len(), false);
+    stressed
+        .par_iter_mut()
+        .zip(stress.par_iter())
+        .for_each(|(m, t)| *m = t.0.iter().any(|&c| c != 0.0));
+}
+
 /// Pass C: forces (and de for conduction) of owned particles from the compact rows.
+/// Needs [`mark_stressed`] after the last change of the stresses.
 pub fn forces(
     table: &[FusedPair],
     nt1: usize,
@@ -240,6 +327,8 @@ pub fn forces(
             let st_i = s.stress.get(i).copied().unwrap_or_default();
             let t_i = if has_heat { e[i] / cv[i] } else { 0.0 };
             let mut fi = DVec3::ZERO;
+            // Σ_j F r_ij over the surface pairs, to which Π_i is applied once at the end
+            let mut sum_fd = DVec3::ZERO;
             let mut dei = 0.0;
             for k in start..start + cnt {
                 let j = s.j[k] as usize;
@@ -255,9 +344,12 @@ pub fn forces(
                     fi += ((vol_i2 + vol_j2) * fk) * (eta * (vi - vest[j]) - p_tilde * d);
                 }
                 if pe.surface {
-                    // (V_i² Π_i + V_j² Π_j)·∇_i W_ij
-                    let t = Sym3::combine(vol_i2, &st_i, vol_j2, &s.stress[j]);
-                    fi += fk * t.mul(d);
+                    // (V_i² Π_i + V_j² Π_j)·∇_i W_ij: the Π_i part is V_i² Π_i·Σ_j F r_ij,
+                    // and Π_j is zero for most neighbours
+                    sum_fd += fk * d;
+                    if s.stressed[j] {
+                        fi += (fk * vol_j2) * s.stress[j].mul(d);
+                    }
                 }
                 if let Some((kc, clamp)) = pe.heat {
                     dei += crate::physics::heat::conduction_multiphase(
@@ -273,6 +365,9 @@ pub fn forces(
                         fk,
                     );
                 }
+            }
+            if s.stressed.get(i).copied().unwrap_or(false) {
+                fi += vol_i2 * st_i.mul(sum_fd);
             }
             *f = fi;
             *de = dei;

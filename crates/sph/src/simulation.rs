@@ -456,23 +456,33 @@ impl Simulation {
             self.halo.forward(&mut self.particles, Field::Density);
             fused::prepare(ff.multiphase_types(), &self.particles, &mut self.fscratch);
             let t1 = Instant::now();
-            if ff.colour_due(self.step) {
+            let colour_due = ff.colour_due(self.step);
+            // wetting: the corrected per-interface stress (physics::wetting) sums the colour
+            // gradient per phase, and gives the colour vector on the way
+            let per_interface = crate::surface_stress::fused_replaces_colour_pass(ff);
+            if colour_due && !per_interface {
                 fused::colour(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
                 self.halo.forward(&mut self.particles, Field::Colour);
             }
             if ff.has_surface() {
-                fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
-                // wetting: the corrected per-interface stress (physics::wetting)
+                if !per_interface {
+                    fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
+                }
                 crate::surface_stress::fused(
                     ff,
                     table,
-                    &self.particles,
+                    &mut self.particles,
                     &self.nlist,
                     &mut self.fscratch,
                     &mut self.scratch.wall,
                     self.halo.sources(),
+                    colour_due && per_interface,
                 );
+                if colour_due && per_interface {
+                    self.halo.forward(&mut self.particles, Field::Colour);
+                }
             }
+            fused::mark_stressed(&mut self.fscratch);
             let t2 = Instant::now();
             fused::forces(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
             crate::surface_stress::wall_force(

@@ -22,13 +22,15 @@ use rayon::prelude::*;
 pub struct WallScratch {
     /// Force to add after the force pass.
     pub force: Vec<DVec3>,
+    /// V = m/ρ of every particle (general passes only; the fused path has its own).
+    pub vol: Vec<f64>,
 }
 
 /// Read-only inputs of the per-particle function.
 struct Ctx<'a> {
     x: &'a [DVec3],
-    mass: &'a [f64],
-    rho: &'a [f64],
+    /// V = m/ρ of every particle, owned and ghost.
+    vol: &'a [f64],
     kind: &'a [u32],
     rigid: &'a [bool],
     form: StressForm,
@@ -36,33 +38,61 @@ struct Ctx<'a> {
     nt1: usize,
 }
 
-/// Stress and wall force of owned particle `i` (physics::wetting, "rigid walls").
-/// `pairs()` yields `(j, F_ij)` for the neighbours within the colour cutoff with a non-zero
-/// α, or all of them when walls are rigid (the wall normal, the distance from the wall and
-/// the gradient correction need every neighbour); `alpha(a, b)` and `h(a, b)` are the
-/// colour-gradient tension and cutoff of a type pair.
+/// Stress, wall force and α-weighted colour vector `c_i = Σ_b α_ab g_ib` of owned particle
+/// `i` (physics::wetting, "rigid walls"). `pairs()` yields `(j, F_ij)` for the neighbours
+/// within the colour cutoff (all of them: the wall normal, the distance from the wall and the
+/// gradient correction need every neighbour; pairs of a type with α = 0 only feed gradients
+/// that are then weighted by 0); `alpha(a, b)` and `h(a, b)` are the colour-gradient tension
+/// and cutoff of a type pair.
 fn particle<I: Iterator<Item = (usize, f64)>>(
     c: &Ctx,
     i: usize,
     alpha: impl Fn(usize, usize) -> f64,
     h: impl Fn(usize, usize) -> f64,
     pairs: impl Fn() -> I,
-) -> (Sym3, DVec3) {
+) -> (Sym3, DVec3, DVec3) {
     let ti = c.kind[i] as usize;
     let walls = c.form.rigid_walls;
     if walls && c.rigid[ti] {
-        return (Sym3::default(), DVec3::ZERO);
+        return (Sym3::default(), DVec3::ZERO, DVec3::ZERO);
     }
     let xi = c.x[i];
-    let vol_i = c.mass[i] / c.rho[i];
+    let vol_i = c.vol[i];
+    let inv_vol_i = 1.0 / vol_i;
     let mut g = [DVec3::ZERO; MAX_TYPES];
+    // The own phase is summed in a register: most neighbours of most particles are of the
+    // particle's own type, and a running sum in g[t_j] would chain every pair through memory.
+    let mut own = DVec3::ZERO;
+    let mut mixed = false;
     for (j, f) in pairs() {
         // unit colour gradient of phase t_j seen from i (Hu & Adams 2006, eq. 23):
         // σ_i/σ_j² (−F) r_ij with σ_i/σ_j² = V_j²/V_i
-        let vj = c.mass[j] / c.rho[j];
-        g[c.kind[j] as usize] += (-vj * vj / vol_i * f) * (xi - c.x[j]);
+        let vj = c.vol[j];
+        let term = (-vj * vj * inv_vol_i * f) * (xi - c.x[j]);
+        let tj = c.kind[j] as usize;
+        if tj == ti {
+            own += term;
+        } else {
+            g[tj] += term;
+            mixed = true;
+        }
+    }
+    g[ti] = own;
+    let a_own = alpha(ti, ti);
+    if !mixed {
+        // inside one phase: no interface, no wall in reach
+        let stress = if a_own == 0.0 {
+            Sym3::default()
+        } else {
+            interface_stress(&g[..c.nt1], |b| alpha(ti, b), c.dim, c.form.full_isotropic)
+        };
+        return (stress, DVec3::ZERO, a_own * own);
     }
     let g = &g[..c.nt1];
+    let colour = g
+        .iter()
+        .enumerate()
+        .fold(DVec3::ZERO, |acc, (b, &gb)| acc + alpha(ti, b) * gb);
     // Π_i = Σ_b α_ab |g_b| (I − n_b n_b), rigid walls left out
     let stress = interface_stress(
         g,
@@ -77,14 +107,14 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         c.form.full_isotropic,
     );
     if !walls {
-        return (stress, DVec3::ZERO);
+        return (stress, DVec3::ZERO, colour);
     }
     // the wall with the strongest colour gradient, and its unit normal (into the fluid)
     let Some(w) = (0..c.nt1)
         .filter(|&b| c.rigid[b] && g[b] != DVec3::ZERO)
         .max_by(|&a, &b| g[a].length_squared().total_cmp(&g[b].length_squared()))
     else {
-        return (stress, DVec3::ZERO);
+        return (stress, DVec3::ZERO, colour);
     };
     let nw = g[w].normalize();
     // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
@@ -97,7 +127,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     let mut l = glam::DMat3::ZERO;
     for (j, f) in pairs() {
         let d = xi - c.x[j];
-        let vj = c.mass[j] / c.rho[j];
+        let vj = c.vol[j];
         let tj = c.kind[j] as usize;
         if c.rigid[tj] {
             mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
@@ -109,7 +139,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
                 }
             }
         } else {
-            let k = -vj * vj / vol_i * f;
+            let k = -vj * vj * inv_vol_i * f;
             l += glam::DMat3::from_cols(k * d.x * d, k * d.y * d, k * d.z * d);
         }
     }
@@ -124,13 +154,13 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     let depth = h(ti, w) - spacing;
     let chi = (1.0 - dist.max(0.0) / depth).max(0.0);
     if chi == 0.0 || depth <= 0.0 {
-        return (stress, mirror);
+        return (stress, mirror, colour);
     }
     if c.dim == 2 {
         l.z_axis = DVec3::Z;
     }
     if l.determinant() <= 1e-6 {
-        return (stress, mirror);
+        return (stress, mirror, colour);
     }
     let l_inv = l.inverse();
     let alpha_aw = alpha(ti, w);
@@ -143,7 +173,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         let tangential = gc - gc.dot(nw) * nw;
         f -= (alpha(b, w) - alpha_aw) * tangential;
     }
-    (stress, mirror + f * (chi / (0.5 * depth) * vol_i))
+    (stress, mirror + f * (chi / (0.5 * depth) * vol_i), colour)
 }
 
 /// Copies the owned stresses to the ghosts (`src[k]` is the source of ghost `n + k`).
@@ -180,7 +210,8 @@ fn needs_per_interface(ff: &ForceField, p: &Particles, stress: &mut Vec<Sym3>) -
     true
 }
 
-/// General passes: overwrite the stress of `prepare` according to the force field's form.
+/// General passes: overwrite the stress of `prepare` according to the force field's form
+/// (the colour vector stays the one of the colour pass).
 pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratch, src: &[u32]) {
     let dim = ff.dim();
     if !needs_per_interface(ff, p, &mut s.stress) {
@@ -189,10 +220,15 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
     let form = ff.stress_form();
     let n = p.n_local();
     let kernel = Kernel::Quintic.in_dim(dim);
+    s.wall.vol.resize(p.n_total(), 0.0);
+    s.wall
+        .vol
+        .par_iter_mut()
+        .enumerate()
+        .for_each(|(i, v)| *v = p.mass[i] / p.rho[i]);
     let ctx = Ctx {
         x: &p.x,
-        mass: &p.mass,
-        rho: &p.rho,
+        vol: &s.wall.vol,
         kind: &p.kind,
         rigid: ff.rigid_types(),
         form,
@@ -220,7 +256,7 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
                     (r2 < h * h && wanted).then(|| (j, kernel.f(r2.sqrt(), h)))
                 })
             };
-            (*o, *wf) = particle(
+            (*o, *wf, _) = particle(
                 &ctx,
                 i,
                 |a, b| colour(a, b).map_or(0.0, |c| c.1),
@@ -231,15 +267,27 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
     to_ghosts(&mut s.stress, n, src);
 }
 
-/// Fused passes: overwrite the stress of `fused::stresses` according to the form.
+/// Whether [`fused`] computes the stress itself (the per-interface forms), so that the fused
+/// path skips the single-vector stress and, with `colour`, the colour pass too.
+pub fn fused_replaces_colour_pass(ff: &ForceField) -> bool {
+    let form = ff.stress_form();
+    form.per_interface && ff.has_surface() && ff.ntypes() < MAX_TYPES
+}
+
+/// Fused passes: the per-interface stress of every owned particle (copied to the ghosts),
+/// the contact-line force, and with `colour` the α-weighted colour vector of the owned
+/// particles (what the colour pass gives, summed per phase). For the forms that are not
+/// per-interface, overwrites the stress of `fused::stresses` as [`general`] does.
+#[allow(clippy::too_many_arguments)]
 pub fn fused(
     ff: &ForceField,
     table: &[FusedPair],
-    p: &Particles,
+    p: &mut Particles,
     nl: &NeighborList,
     s: &mut FusedScratch,
     ws: &mut WallScratch,
     src: &[u32],
+    colour: bool,
 ) {
     let dim = ff.dim();
     if !needs_per_interface(ff, p, &mut s.stress) {
@@ -250,8 +298,7 @@ pub fn fused(
     let nt1 = ff.ntypes() + 1;
     let ctx = Ctx {
         x: &p.x,
-        mass: &p.mass,
-        rho: &p.rho,
+        vol: &s.vol,
         kind: &p.kind,
         rigid: ff.rigid_types(),
         form,
@@ -262,31 +309,31 @@ pub fn fused(
 
     s.stress.resize(p.n_total(), Sym3::default());
     ws.force.resize(n, DVec3::ZERO);
-    s.stress[..n]
-        .par_iter_mut()
-        .zip(ws.force[..n].par_iter_mut())
-        .enumerate()
-        .for_each(|(i, (o, wf))| {
-            let ti = p.kind[i] as usize;
-            let row = &table[ti * nt1..(ti + 1) * nt1];
-            let start = nl.offsets[i] as usize;
-            let end = start + count[i] as usize;
-            let pairs = || {
-                (start..end).filter_map(move |k| {
-                    let j = rows_j[k] as usize;
-                    let tj = p.kind[j] as usize;
-                    let wanted = row[tj].alpha != 0.0 || form.rigid_walls;
-                    wanted.then(|| (j, rows_f[k]))
-                })
-            };
-            (*o, *wf) = particle(
-                &ctx,
-                i,
-                |a, b| table[a * nt1 + b].alpha,
-                |a, b| 1.0 / table[a * nt1 + b].inv_h,
-                pairs,
-            );
-        });
+    let body = |i: usize| {
+        let start = nl.offsets[i] as usize;
+        let end = start + count[i] as usize;
+        particle(
+            &ctx,
+            i,
+            |a, b| table[a * nt1 + b].alpha,
+            |a, b| 1.0 / table[a * nt1 + b].inv_h,
+            || (start..end).map(|k| (rows_j[k] as usize, rows_f[k])),
+        )
+    };
+    if colour {
+        s.stress[..n]
+            .par_iter_mut()
+            .zip(ws.force[..n].par_iter_mut())
+            .zip(p.colour[..n].par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((o, wf), c))| (*o, *wf, *c) = body(i));
+    } else {
+        s.stress[..n]
+            .par_iter_mut()
+            .zip(ws.force[..n].par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (o, wf))| (*o, *wf, _) = body(i));
+    }
     to_ghosts(&mut s.stress, n, src);
 }
 
