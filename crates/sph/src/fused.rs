@@ -141,7 +141,6 @@ pub fn density_and_pairs(
                 // compaction by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
                 // and pairs that do not interact have inv_h = 1e300 and h² = 0.
                 for cand in nl.of(i).chunks(BLOCK) {
-                    let m = cand.len();
                     for (q, &j) in cand.iter().enumerate() {
                         let [xj, yj, zj, kj] = xk[j as usize];
                         // the type travels as the bits of the fourth number
@@ -153,10 +152,10 @@ pub fn density_and_pairs(
                         blk.f[q] = fnorm;
                         blk.h2[q] = h2;
                     }
-                    wide(&mut blk, m);
-                    for q in 0..m {
+                    wide(&mut blk, cand.len());
+                    for (q, &j) in cand.iter().enumerate() {
                         wsum += blk.w[q];
-                        jrow[k] = cand[q];
+                        jrow[k] = j;
                         frow[k] = blk.f[q];
                         k += (blk.r2[q] < blk.h2[q]) as usize;
                     }
