@@ -57,6 +57,9 @@ pub struct FusedScratch {
     pub stress: Vec<Sym3>,
     /// Whether each particle's stress is non-zero (most are zero: away from interfaces).
     stressed: Vec<bool>,
+    /// Whether an owned particle has a pair within h with a particle of another type
+    /// (pass A); the others are inside one phase.
+    pub mixed: Vec<bool>,
     /// Position and type packed per particle (pass A).
     xk: Vec<[f64; 4]>,
     /// inv_h, w_norm, f_norm, h² per type pair (pass A).
@@ -93,6 +96,7 @@ pub fn density_and_pairs(
 ) {
     let n = p.n_local();
     s.count.resize(n, 0);
+    s.mixed.resize(n, false);
     s.j.resize(nl.neighbors.len(), 0);
     s.f.resize(nl.neighbors.len(), 0.0);
     let (x, mass, kind) = (&p.x, &p.mass, &p.kind);
@@ -104,6 +108,14 @@ pub fn density_and_pairs(
     s.small.clear();
     s.small
         .extend(table.iter().map(|e| [e.inv_h, e.w_norm, e.f_norm, e.h2]));
+    // Types whose pairs with every type (1..) have the same four numbers (one cutoff, all
+    // summed: the reference's multiphase examples) need no table lookup per candidate.
+    let uniform: Vec<bool> = (0..nt1)
+        .map(|ti| {
+            let row = &s.small[ti * nt1..(ti + 1) * nt1];
+            row.iter().skip(1).all(|e| *e == row[ti])
+        })
+        .collect();
     // Split the aligned pair arrays into per-particle rows, in chunks of particles.
     const CHUNK: usize = 256;
     let (xk, small) = (&s.xk, &s.small);
@@ -116,16 +128,18 @@ pub fn density_and_pairs(
     let rho_out = &mut p.rho[..n];
     let mut count_chunks: Vec<&mut [u32]> = counts.chunks_mut(CHUNK).collect();
     let mut rho_chunks: Vec<&mut [f64]> = rho_out.chunks_mut(CHUNK).collect();
+    let mut mixed_chunks: Vec<&mut [bool]> = s.mixed[..n].chunks_mut(CHUNK).collect();
     let work: Vec<_> = rows
         .into_iter()
         .zip(count_chunks.drain(..))
         .zip(rho_chunks.drain(..))
+        .zip(mixed_chunks.drain(..))
         .collect();
     // Position and type packed per particle, and the four numbers pass A needs per type
     // pair, so that each candidate touches one 32-byte record and one small table entry.
     let wide = kernel_block_dispatch();
     work.into_par_iter()
-        .for_each(|(((i0, i1, jrow, frow), cnt), rho)| {
+        .for_each(|((((i0, i1, jrow, frow), cnt), rho), mixed)| {
             let base = offsets[i0] as usize;
             let mut blk = Block::default();
             for i in i0..i1 {
@@ -135,32 +149,46 @@ pub fn density_and_pairs(
                 let start = offsets[i] as usize - base;
                 let mut k = start;
                 let mut wsum = 66.0 * row[ti][1];
+                let mut mix = false;
                 // The row in blocks of BLOCK candidates: gather (positions, type-pair numbers),
                 // then the kernel over the block with no gathers and no branches, so that it
                 // runs in SIMD lanes, then the density sum (in candidate order) and the
                 // compaction by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
                 // and pairs that do not interact have inv_h = 1e300 and h² = 0.
                 for cand in nl.of(i).chunks(BLOCK) {
-                    for (q, &j) in cand.iter().enumerate() {
+                    let gather = |q: usize, j: u32, [ih, wnorm, fnorm, h2]: [f64; 4], b: &mut Block| {
                         let [xj, yj, zj, kj] = xk[j as usize];
-                        // the type travels as the bits of the fourth number
-                        let [ih, wnorm, fnorm, h2] = row[kj.to_bits() as usize];
                         let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                        blk.r2[q] = dx * dx + dy * dy + dz * dz;
-                        blk.ih[q] = ih;
-                        blk.w[q] = wnorm;
-                        blk.f[q] = fnorm;
-                        blk.h2[q] = h2;
+                        b.kind[q] = kj.to_bits() as u32;
+                        b.r2[q] = dx * dx + dy * dy + dz * dz;
+                        b.ih[q] = ih;
+                        b.w[q] = wnorm;
+                        b.f[q] = fnorm;
+                        b.h2[q] = h2;
+                    };
+                    if uniform[ti] {
+                        for (q, &j) in cand.iter().enumerate() {
+                            gather(q, j, row[ti], &mut blk);
+                        }
+                    } else {
+                        for (q, &j) in cand.iter().enumerate() {
+                            // the type travels as the bits of the fourth number
+                            let kj = xk[j as usize][3].to_bits() as usize;
+                            gather(q, j, row[kj], &mut blk);
+                        }
                     }
                     wide(&mut blk, cand.len());
                     for (q, &j) in cand.iter().enumerate() {
                         wsum += blk.w[q];
                         jrow[k] = j;
                         frow[k] = blk.f[q];
-                        k += (blk.r2[q] < blk.h2[q]) as usize;
+                        let accept = blk.r2[q] < blk.h2[q];
+                        mix |= accept & (blk.kind[q] as usize != ti);
+                        k += accept as usize;
                     }
                 }
                 cnt[i - i0] = (k - start) as u32;
+                mixed[i - i0] = mix;
                 if sum_rho && table[ti * nt1 + ti].rho {
                     rho[i - i0] = mass[i] * wsum;
                 }
@@ -174,6 +202,7 @@ const BLOCK: usize = 64;
 /// One block of candidates of pass A: inputs r², 1/h, W and F normalisations, h²; the
 /// kernel overwrites the normalisations with `norm·w(s)` and `norm·g(s)/s`.
 struct Block {
+    kind: [u32; BLOCK],
     r2: [f64; BLOCK],
     ih: [f64; BLOCK],
     w: [f64; BLOCK],
@@ -184,6 +213,7 @@ struct Block {
 impl Default for Block {
     fn default() -> Self {
         Block {
+            kind: [0; BLOCK],
             r2: [0.0; BLOCK],
             ih: [0.0; BLOCK],
             w: [0.0; BLOCK],

@@ -309,7 +309,14 @@ pub fn fused(
 
     s.stress.resize(p.n_total(), Sym3::default());
     ws.force.resize(n, DVec3::ZERO);
+    let mixed = &s.mixed;
     let body = |i: usize| {
+        let ti = p.kind[i] as usize;
+        if !mixed[i] && table[ti * nt1 + ti].alpha == 0.0 {
+            // inside one phase (no other type within h, so no wall either) without a
+            // like-pair tension: no stress, no wall force, colour vector 0
+            return (Sym3::default(), DVec3::ZERO, DVec3::ZERO);
+        }
         let start = nl.offsets[i] as usize;
         let end = start + count[i] as usize;
         particle(
