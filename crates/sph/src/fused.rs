@@ -43,11 +43,10 @@ pub struct FusedPair {
 /// Per-particle and per-pair storage of the fused passes, reused between steps.
 #[derive(Clone, Debug, Default)]
 pub struct FusedScratch {
-    /// Pairs within h of owned particle i: `start = nl.offsets[i]`, `count[i]` entries.
+    /// Pairs within h of owned particle i: the first `count[i]` entries of its neighbour-list
+    /// row (pass A moves them to the front of the row).
     pub count: Vec<u32>,
-    /// Neighbour index of each stored pair (aligned with the neighbour list).
-    pub j: Vec<u32>,
-    /// F = W'/r of each stored pair.
+    /// F = W'/r of each pair within h, aligned with the neighbour list.
     pub f: Vec<f64>,
     /// V = m/ρ.
     pub vol: Vec<f64>,
@@ -85,19 +84,21 @@ fn quintic(s: f64) -> (f64, f64) {
     (w, if s < 1.0 { inner } else { outer })
 }
 
-/// Pass A: ρ of owned particles (those whose self pair sums density) and the compact rows.
+/// Pass A: ρ of owned particles (those whose self pair sums density) and the compact rows:
+/// each neighbour-list row is reordered so that its pairs within h come first, with their F
+/// beside them, and the other candidates follow (both in candidate order). The row still holds
+/// every candidate, so the list stays valid until its next rebuild.
 pub fn density_and_pairs(
     table: &[FusedPair],
     nt1: usize,
     sum_rho: bool,
     p: &mut Particles,
-    nl: &NeighborList,
+    nl: &mut NeighborList,
     s: &mut FusedScratch,
 ) {
     let n = p.n_local();
     s.count.resize(n, 0);
     s.mixed.resize(n, false);
-    s.j.resize(nl.neighbors.len(), 0);
     s.f.resize(nl.neighbors.len(), 0.0);
     let (x, mass, kind) = (&p.x, &p.mass, &p.kind);
     let offsets = &nl.offsets;
@@ -119,11 +120,12 @@ pub fn density_and_pairs(
     // Split the aligned pair arrays into per-particle rows, in chunks of particles.
     const CHUNK: usize = 256;
     let (xk, small) = (&s.xk, &s.small);
-    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> = row_blocks(offsets, CHUNK, &mut s.j)
-        .into_iter()
-        .zip(row_blocks(offsets, CHUNK, &mut s.f))
-        .map(|((i0, j), (_, f))| (i0, (i0 + CHUNK).min(n), j, f))
-        .collect();
+    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> =
+        row_blocks(offsets, CHUNK, &mut nl.neighbors)
+            .into_iter()
+            .zip(row_blocks(offsets, CHUNK, &mut s.f))
+            .map(|((i0, j), (_, f))| (i0, (i0 + CHUNK).min(n), j, f))
+            .collect();
     let counts = &mut s.count[..n];
     let rho_out = &mut p.rho[..n];
     let mut count_chunks: Vec<&mut [u32]> = counts.chunks_mut(CHUNK).collect();
@@ -139,55 +141,67 @@ pub fn density_and_pairs(
     // pair, so that each candidate touches one 32-byte record and one small table entry.
     let wide = kernel_block_dispatch();
     work.into_par_iter()
-        .for_each(|((((i0, i1, jrow, frow), cnt), rho), mixed)| {
+        .for_each(|((((i0, i1, jrows, frows), cnt), rho), mixed)| {
             let base = offsets[i0] as usize;
             let mut blk = Block::default();
+            let (mut copy, mut rej) = (Vec::new(), Vec::new());
             for i in i0..i1 {
                 let ti = kind[i] as usize;
-                let row = &small[ti * nt1..(ti + 1) * nt1];
+                let tab = &small[ti * nt1..(ti + 1) * nt1];
                 let [xi, yi, zi, _] = xk[i];
-                let start = offsets[i] as usize - base;
-                let mut k = start;
-                let mut wsum = 66.0 * row[ti][1];
+                let (r0, r1) = (offsets[i] as usize - base, offsets[i + 1] as usize - base);
+                let (jrow, frow) = (&mut jrows[r0..r1], &mut frows[r0..r1]);
+                // the candidates are read from a copy, the row is rewritten in place
+                copy.clear();
+                copy.extend_from_slice(jrow);
+                rej.resize(jrow.len(), 0);
+                let (mut front, mut rejected) = (0, 0);
+                let mut wsum = 66.0 * tab[ti][1];
                 let mut mix = false;
                 // The row in blocks of BLOCK candidates: gather (positions, type-pair numbers),
                 // then the kernel over the block with no gathers and no branches, so that it
                 // runs in SIMD lanes, then the density sum (in candidate order) and the
-                // compaction by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
+                // partition by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
                 // and pairs that do not interact have inv_h = 1e300 and h² = 0.
-                for cand in nl.of(i).chunks(BLOCK) {
-                    let gather = |q: usize, j: u32, [ih, wnorm, fnorm, h2]: [f64; 4], b: &mut Block| {
-                        let [xj, yj, zj, kj] = xk[j as usize];
-                        let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                        b.kind[q] = kj.to_bits() as u32;
-                        b.r2[q] = dx * dx + dy * dy + dz * dz;
-                        b.ih[q] = ih;
-                        b.w[q] = wnorm;
-                        b.f[q] = fnorm;
-                        b.h2[q] = h2;
-                    };
+                for cand in copy.chunks(BLOCK) {
+                    let gather =
+                        |q: usize, j: u32, [ih, wnorm, fnorm, h2]: [f64; 4], b: &mut Block| {
+                            let [xj, yj, zj, kj] = xk[j as usize];
+                            let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                            b.kind[q] = kj.to_bits() as u32;
+                            b.r2[q] = dx * dx + dy * dy + dz * dz;
+                            b.ih[q] = ih;
+                            b.w[q] = wnorm;
+                            b.f[q] = fnorm;
+                            b.h2[q] = h2;
+                        };
                     if uniform[ti] {
                         for (q, &j) in cand.iter().enumerate() {
-                            gather(q, j, row[ti], &mut blk);
+                            gather(q, j, tab[ti], &mut blk);
                         }
                     } else {
                         for (q, &j) in cand.iter().enumerate() {
                             // the type travels as the bits of the fourth number
                             let kj = xk[j as usize][3].to_bits() as usize;
-                            gather(q, j, row[kj], &mut blk);
+                            gather(q, j, tab[kj], &mut blk);
                         }
                     }
                     wide(&mut blk, cand.len());
                     for (q, &j) in cand.iter().enumerate() {
                         wsum += blk.w[q];
-                        jrow[k] = j;
-                        frow[k] = blk.f[q];
+                        // branch-free partition: j goes to the front of the row and to the
+                        // rejected list, and the accept bit says which of the two advances
                         let accept = blk.r2[q] < blk.h2[q];
+                        jrow[front] = j;
+                        frow[front] = blk.f[q];
+                        rej[rejected] = j;
                         mix |= accept & (blk.kind[q] as usize != ti);
-                        k += accept as usize;
+                        front += accept as usize;
+                        rejected += (!accept) as usize;
                     }
                 }
-                cnt[i - i0] = (k - start) as u32;
+                jrow[front..].copy_from_slice(&rej[..rejected]);
+                cnt[i - i0] = front as u32;
                 mixed[i - i0] = mix;
                 if sum_rho && table[ti * nt1 + ti].rho {
                     rho[i - i0] = mass[i] * wsum;
@@ -303,7 +317,7 @@ pub fn colour(
         let xi = x[i];
         let mut acc = DVec3::ZERO;
         for k in start..start + cnt {
-            let j = s.j[k] as usize;
+            let j = nl.neighbors[k] as usize;
             let alpha = row[kind[j] as usize].alpha;
             if alpha == 0.0 {
                 continue;
@@ -360,7 +374,7 @@ pub fn forces(
             let mut sum_fd = DVec3::ZERO;
             let mut dei = 0.0;
             for k in start..start + cnt {
-                let j = s.j[k] as usize;
+                let j = nl.neighbors[k] as usize;
                 let tj = kind[j];
                 let pe = &row[tj as usize];
                 let fk = s.f[k];

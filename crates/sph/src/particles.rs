@@ -290,6 +290,37 @@ impl Particles {
         dst.n_local = n;
     }
 
+    /// Copies the state of the owned particles into `dst`, reusing its storage: what a data
+    /// file holds (x, v, ρ, e, cv, mass, type, id, groups, images). The fields the next force
+    /// evaluation recomputes (ṽ, f, colour, dρ/dt, de/dt) are left empty, which saves 88 of
+    /// the 196 bytes per particle of a full copy.
+    pub fn copy_state_into(&self, dst: &mut Particles) {
+        fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
+            d.clear();
+            d.extend_from_slice(s);
+        }
+        let n = self.n_local;
+        put(&mut dst.x, &self.x[..n]);
+        put(&mut dst.v, &self.v[..n]);
+        put(&mut dst.rho, &self.rho[..n]);
+        put(&mut dst.e, &self.e[..n]);
+        put(&mut dst.cv, &self.cv[..n]);
+        put(&mut dst.mass, &self.mass[..n]);
+        put(&mut dst.kind, &self.kind[..n]);
+        put(&mut dst.id, &self.id[..n]);
+        put(&mut dst.mask, &self.mask[..n]);
+        put(&mut dst.image, &self.image[..n]);
+        for derived in [&mut dst.vest, &mut dst.f, &mut dst.colour] {
+            derived.clear();
+            derived.shrink_to_fit();
+        }
+        for derived in [&mut dst.drho, &mut dst.de] {
+            derived.clear();
+            derived.shrink_to_fit();
+        }
+        dst.n_local = n;
+    }
+
     /// Index of the owned particle with id `id` (linear search; for set-up and tests).
     pub fn index_of_id(&self, id: u64) -> Option<usize> {
         self.id[..self.n_local].iter().position(|&t| t == id)

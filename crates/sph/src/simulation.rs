@@ -126,7 +126,8 @@ pub struct Snapshot {
     pub step: u64,
     /// Time of the copy.
     pub time: f64,
-    /// Owned particles.
+    /// The state of the owned particles ([`Particles::copy_state_into`]: the fields a data
+    /// file holds; ṽ, f, colour, dρ/dt and de/dt are empty).
     pub particles: Particles,
     /// The box.
     pub domain: Domain,
@@ -449,7 +450,7 @@ impl Simulation {
                 nt1,
                 ff.density_due(self.step),
                 &mut self.particles,
-                &self.nlist,
+                &mut self.nlist,
                 &mut self.fscratch,
             );
             crate::surface_stress::hold_wall_density(ff, &mut self.particles); // wetting
@@ -820,7 +821,7 @@ impl Simulation {
     fn snapshot(&mut self) {
         match &mut self.last_good {
             Some(snap) => {
-                self.particles.copy_owned_into(&mut snap.particles);
+                self.particles.copy_state_into(&mut snap.particles);
                 snap.step = self.step;
                 snap.time = self.time;
                 snap.domain = self.domain.clone();
@@ -829,7 +830,11 @@ impl Simulation {
                 self.last_good = Some(Snapshot {
                     step: self.step,
                     time: self.time,
-                    particles: self.particles.clone_owned(),
+                    particles: {
+                        let mut p = Particles::default();
+                        self.particles.copy_state_into(&mut p);
+                        p
+                    },
                     domain: self.domain.clone(),
                 })
             }

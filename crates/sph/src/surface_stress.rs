@@ -305,7 +305,7 @@ pub fn fused(
         dim,
         nt1,
     };
-    let (rows_j, rows_f, count) = (&s.j, &s.f, &s.count);
+    let (rows_j, rows_f, count) = (&nl.neighbors, &s.f, &s.count);
 
     s.stress.resize(p.n_total(), Sym3::default());
     ws.force.resize(n, DVec3::ZERO);
