@@ -164,34 +164,38 @@ pub fn density_and_pairs(
                 // partition by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
                 // and pairs that do not interact have inv_h = 1e300 and h² = 0.
                 for cand in copy.chunks(BLOCK) {
-                    let gather =
-                        |q: usize, j: u32, [ih, wnorm, fnorm, h2]: [f64; 4], b: &mut Block| {
+                    let uniform = uniform[ti].then_some(tab[ti]);
+                    if uniform.is_some() {
+                        // one cutoff and normalisation for every pair: only r² per candidate
+                        for (q, &j) in cand.iter().enumerate() {
                             let [xj, yj, zj, kj] = xk[j as usize];
                             let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                            b.kind[q] = kj.to_bits() as u32;
-                            b.r2[q] = dx * dx + dy * dy + dz * dz;
-                            b.ih[q] = ih;
-                            b.w[q] = wnorm;
-                            b.f[q] = fnorm;
-                            b.h2[q] = h2;
-                        };
-                    if uniform[ti] {
-                        for (q, &j) in cand.iter().enumerate() {
-                            gather(q, j, tab[ti], &mut blk);
+                            blk.kind[q] = kj.to_bits() as u32;
+                            blk.r2[q] = dx * dx + dy * dy + dz * dz;
                         }
                     } else {
                         for (q, &j) in cand.iter().enumerate() {
+                            let [xj, yj, zj, kj] = xk[j as usize];
+                            let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
                             // the type travels as the bits of the fourth number
-                            let kj = xk[j as usize][3].to_bits() as usize;
-                            gather(q, j, tab[kj], &mut blk);
+                            let kj = kj.to_bits() as usize;
+                            let [ih, wnorm, fnorm, h2] = tab[kj];
+                            blk.kind[q] = kj as u32;
+                            blk.r2[q] = dx * dx + dy * dy + dz * dz;
+                            blk.ih[q] = ih;
+                            blk.w[q] = wnorm;
+                            blk.f[q] = fnorm;
+                            blk.h2[q] = h2;
                         }
                     }
-                    wide(&mut blk, cand.len());
+                    wide(&mut blk, cand.len(), uniform);
+                    let h2_all = uniform.map_or(0.0, |u| u[3]);
                     for (q, &j) in cand.iter().enumerate() {
                         wsum += blk.w[q];
                         // branch-free partition: j goes to the front of the row and to the
                         // rejected list, and the accept bit says which of the two advances
-                        let accept = blk.r2[q] < blk.h2[q];
+                        let h2 = if uniform.is_some() { h2_all } else { blk.h2[q] };
+                        let accept = blk.r2[q] < h2;
                         jrow[front] = j;
                         frow[front] = blk.f[q];
                         rej[rejected] = j;
@@ -237,34 +241,49 @@ impl Default for Block {
     }
 }
 
-/// `w ← w·w(s)`, `f ← f·g(s)/s` with `s = 3√r²/h` for the first `m` candidates; the loop has
-/// no branch and no gather, so that the compiler vectorises it (sqrt and division are
-/// correctly rounded in every lane width, and no operation is fused, so every version gives
-/// the same bits).
+/// `w ← w·w(s)`, `f ← f·g(s)/s` with `s = 3√r²/h` for the first `m` candidates, with the
+/// numbers of each candidate or, for `uniform = Some([1/h, w norm, F norm, h²])`, the same for
+/// all; the loop has no branch and no gather, so that the compiler vectorises it (sqrt and
+/// division are correctly rounded in every lane width, and no operation is fused, so every
+/// version gives the same bits).
 #[inline(always)]
-fn kernel_block(b: &mut Block, m: usize) {
+fn kernel_block(b: &mut Block, m: usize, uniform: Option<[f64; 4]>) {
     let m = m.min(BLOCK);
-    for q in 0..m {
-        let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * b.ih[q]);
-        b.w[q] *= w;
-        b.f[q] *= gs;
+    match uniform {
+        Some([ih, wnorm, fnorm, _]) => {
+            for q in 0..m {
+                let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * ih);
+                b.w[q] = wnorm * w;
+                b.f[q] = fnorm * gs;
+            }
+        }
+        None => {
+            for q in 0..m {
+                let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * b.ih[q]);
+                b.w[q] *= w;
+                b.f[q] *= gs;
+            }
+        }
     }
 }
 
 /// The kernel block compiled for AVX2 (4 lanes instead of SSE2's 2).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn kernel_block_avx2(b: &mut Block, m: usize) {
-    kernel_block(b, m)
+fn kernel_block_avx2(b: &mut Block, m: usize, uniform: Option<[f64; 4]>) {
+    kernel_block(b, m, uniform)
 }
+
+/// The kernel block's signature.
+type KernelBlock = fn(&mut Block, usize, Option<[f64; 4]>);
 
 /// The widest kernel block this CPU runs (AVX-512 was measured slower than AVX2 here:
 /// 1.94–2.01 s against 1.69–1.77 s for the same 200 steps).
-fn kernel_block_dispatch() -> fn(&mut Block, usize) {
+fn kernel_block_dispatch() -> KernelBlock {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
-        return |b, m| unsafe { kernel_block_avx2(b, m) };
+        return |b, m, u| unsafe { kernel_block_avx2(b, m, u) };
     }
     kernel_block
 }
