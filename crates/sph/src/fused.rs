@@ -43,11 +43,10 @@ pub struct FusedPair {
 /// Per-particle and per-pair storage of the fused passes, reused between steps.
 #[derive(Clone, Debug, Default)]
 pub struct FusedScratch {
-    /// Pairs within h of owned particle i: `start = nl.offsets[i]`, `count[i]` entries.
+    /// Pairs within h of owned particle i: the first `count[i]` entries of its neighbour-list
+    /// row (pass A moves them to the front of the row).
     pub count: Vec<u32>,
-    /// Neighbour index of each stored pair (aligned with the neighbour list).
-    pub j: Vec<u32>,
-    /// F = W'/r of each stored pair.
+    /// F = W'/r of each pair within h, aligned with the neighbour list.
     pub f: Vec<f64>,
     /// V = m/ρ.
     pub vol: Vec<f64>,
@@ -55,6 +54,11 @@ pub struct FusedScratch {
     pub p: Vec<f64>,
     /// Surface stress.
     pub stress: Vec<Sym3>,
+    /// Whether each particle's stress is non-zero (most are zero: away from interfaces).
+    stressed: Vec<bool>,
+    /// Whether an owned particle has a pair within h with a particle of another type
+    /// (pass A); the others are inside one phase.
+    pub mixed: Vec<bool>,
     /// Position and type packed per particle (pass A).
     xk: Vec<[f64; 4]>,
     /// inv_h, w_norm, f_norm, h² per type pair (pass A).
@@ -80,77 +84,208 @@ fn quintic(s: f64) -> (f64, f64) {
     (w, if s < 1.0 { inner } else { outer })
 }
 
-/// Pass A: ρ of owned particles (those whose self pair sums density) and the compact rows.
+/// Pass A: ρ of owned particles (those whose self pair sums density) and the compact rows:
+/// each neighbour-list row is reordered so that its pairs within h come first, with their F
+/// beside them, and the other candidates follow (both in candidate order). The row still holds
+/// every candidate, so the list stays valid until its next rebuild.
 pub fn density_and_pairs(
     table: &[FusedPair],
     nt1: usize,
     sum_rho: bool,
     p: &mut Particles,
-    nl: &NeighborList,
+    nl: &mut NeighborList,
     s: &mut FusedScratch,
 ) {
     let n = p.n_local();
     s.count.resize(n, 0);
-    s.j.resize(nl.neighbors.len(), 0);
+    s.mixed.resize(n, false);
     s.f.resize(nl.neighbors.len(), 0.0);
     let (x, mass, kind) = (&p.x, &p.mass, &p.kind);
     let offsets = &nl.offsets;
     s.xk.resize(x.len(), [0.0; 4]);
     s.xk.par_iter_mut()
         .zip(x.par_iter().zip(kind.par_iter()))
-        .for_each(|(o, (p, &k))| *o = [p.x, p.y, p.z, k as f64]);
+        .for_each(|(o, (p, &k))| *o = [p.x, p.y, p.z, f64::from_bits(k as u64)]);
     s.small.clear();
     s.small
         .extend(table.iter().map(|e| [e.inv_h, e.w_norm, e.f_norm, e.h2]));
+    // Types whose pairs with every type (1..) have the same four numbers (one cutoff, all
+    // summed: the reference's multiphase examples) need no table lookup per candidate.
+    let uniform: Vec<bool> = (0..nt1)
+        .map(|ti| {
+            let row = &s.small[ti * nt1..(ti + 1) * nt1];
+            row.iter().skip(1).all(|e| *e == row[ti])
+        })
+        .collect();
     // Split the aligned pair arrays into per-particle rows, in chunks of particles.
     const CHUNK: usize = 256;
     let (xk, small) = (&s.xk, &s.small);
-    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> = row_blocks(offsets, CHUNK, &mut s.j)
-        .into_iter()
-        .zip(row_blocks(offsets, CHUNK, &mut s.f))
-        .map(|((i0, j), (_, f))| (i0, (i0 + CHUNK).min(n), j, f))
-        .collect();
+    let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> =
+        row_blocks(offsets, CHUNK, &mut nl.neighbors)
+            .into_iter()
+            .zip(row_blocks(offsets, CHUNK, &mut s.f))
+            .map(|((i0, j), (_, f))| (i0, (i0 + CHUNK).min(n), j, f))
+            .collect();
     let counts = &mut s.count[..n];
     let rho_out = &mut p.rho[..n];
     let mut count_chunks: Vec<&mut [u32]> = counts.chunks_mut(CHUNK).collect();
     let mut rho_chunks: Vec<&mut [f64]> = rho_out.chunks_mut(CHUNK).collect();
+    let mut mixed_chunks: Vec<&mut [bool]> = s.mixed[..n].chunks_mut(CHUNK).collect();
     let work: Vec<_> = rows
         .into_iter()
         .zip(count_chunks.drain(..))
         .zip(rho_chunks.drain(..))
+        .zip(mixed_chunks.drain(..))
         .collect();
     // Position and type packed per particle, and the four numbers pass A needs per type
     // pair, so that each candidate touches one 32-byte record and one small table entry.
+    let wide = kernel_block_dispatch();
     work.into_par_iter()
-        .for_each(|(((i0, i1, jrow, frow), cnt), rho)| {
+        .for_each(|((((i0, i1, jrows, frows), cnt), rho), mixed)| {
             let base = offsets[i0] as usize;
+            let mut blk = Block::default();
+            let (mut copy, mut rej) = (Vec::new(), Vec::new());
             for i in i0..i1 {
                 let ti = kind[i] as usize;
-                let row = &small[ti * nt1..(ti + 1) * nt1];
+                let tab = &small[ti * nt1..(ti + 1) * nt1];
                 let [xi, yi, zi, _] = xk[i];
-                let start = offsets[i] as usize - base;
-                let mut k = start;
-                let mut wsum = 66.0 * row[ti][1];
-                // Branch-free: beyond h (s ≥ 3) the quintic gives w = g = 0, and pairs that do
-                // not interact have inv_h = 1e300, so every candidate is evaluated and the
-                // compaction advances by the accept bit instead of a mispredicted branch.
-                for &j in nl.of(i) {
-                    let [xj, yj, zj, kj] = xk[j as usize];
-                    let [ih, wnorm, fnorm, h2] = row[kj as usize];
-                    let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                    let r2 = dx * dx + dy * dy + dz * dz;
-                    let (w, gs) = quintic(3.0 * r2.sqrt() * ih);
-                    wsum += wnorm * w;
-                    jrow[k] = j;
-                    frow[k] = fnorm * gs;
-                    k += (r2 < h2) as usize;
+                let (r0, r1) = (offsets[i] as usize - base, offsets[i + 1] as usize - base);
+                let (jrow, frow) = (&mut jrows[r0..r1], &mut frows[r0..r1]);
+                // the candidates are read from a copy, the row is rewritten in place
+                copy.clear();
+                copy.extend_from_slice(jrow);
+                rej.resize(jrow.len(), 0);
+                let (mut front, mut rejected) = (0, 0);
+                let mut wsum = 66.0 * tab[ti][1];
+                let mut mix = false;
+                // The row in blocks of BLOCK candidates: gather (positions, type-pair numbers),
+                // then the kernel over the block with no gathers and no branches, so that it
+                // runs in SIMD lanes, then the density sum (in candidate order) and the
+                // partition by the accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0,
+                // and pairs that do not interact have inv_h = 1e300 and h² = 0.
+                for cand in copy.chunks(BLOCK) {
+                    let uniform = uniform[ti].then_some(tab[ti]);
+                    if uniform.is_some() {
+                        // one cutoff and normalisation for every pair: only r² per candidate
+                        for (q, &j) in cand.iter().enumerate() {
+                            let [xj, yj, zj, kj] = xk[j as usize];
+                            let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                            blk.kind[q] = kj.to_bits() as u32;
+                            blk.r2[q] = dx * dx + dy * dy + dz * dz;
+                        }
+                    } else {
+                        for (q, &j) in cand.iter().enumerate() {
+                            let [xj, yj, zj, kj] = xk[j as usize];
+                            let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                            // the type travels as the bits of the fourth number
+                            let kj = kj.to_bits() as usize;
+                            let [ih, wnorm, fnorm, h2] = tab[kj];
+                            blk.kind[q] = kj as u32;
+                            blk.r2[q] = dx * dx + dy * dy + dz * dz;
+                            blk.ih[q] = ih;
+                            blk.w[q] = wnorm;
+                            blk.f[q] = fnorm;
+                            blk.h2[q] = h2;
+                        }
+                    }
+                    wide(&mut blk, cand.len(), uniform);
+                    let h2_all = uniform.map_or(0.0, |u| u[3]);
+                    for (q, &j) in cand.iter().enumerate() {
+                        wsum += blk.w[q];
+                        // branch-free partition: j goes to the front of the row and to the
+                        // rejected list, and the accept bit says which of the two advances
+                        let h2 = if uniform.is_some() { h2_all } else { blk.h2[q] };
+                        let accept = blk.r2[q] < h2;
+                        jrow[front] = j;
+                        frow[front] = blk.f[q];
+                        rej[rejected] = j;
+                        mix |= accept & (blk.kind[q] as usize != ti);
+                        front += accept as usize;
+                        rejected += (!accept) as usize;
+                    }
                 }
-                cnt[i - i0] = (k - start) as u32;
+                jrow[front..].copy_from_slice(&rej[..rejected]);
+                cnt[i - i0] = front as u32;
+                mixed[i - i0] = mix;
                 if sum_rho && table[ti * nt1 + ti].rho {
                     rho[i - i0] = mass[i] * wsum;
                 }
             }
         });
+}
+
+/// Candidates per kernel block of pass A.
+const BLOCK: usize = 64;
+
+/// One block of candidates of pass A: inputs r², 1/h, W and F normalisations, h²; the
+/// kernel overwrites the normalisations with `norm·w(s)` and `norm·g(s)/s`.
+struct Block {
+    kind: [u32; BLOCK],
+    r2: [f64; BLOCK],
+    ih: [f64; BLOCK],
+    w: [f64; BLOCK],
+    f: [f64; BLOCK],
+    h2: [f64; BLOCK],
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Block {
+            kind: [0; BLOCK],
+            r2: [0.0; BLOCK],
+            ih: [0.0; BLOCK],
+            w: [0.0; BLOCK],
+            f: [0.0; BLOCK],
+            h2: [0.0; BLOCK],
+        }
+    }
+}
+
+/// `w ← w·w(s)`, `f ← f·g(s)/s` with `s = 3√r²/h` for the first `m` candidates, with the
+/// numbers of each candidate or, for `uniform = Some([1/h, w norm, F norm, h²])`, the same for
+/// all; the loop has no branch and no gather, so that the compiler vectorises it (sqrt and
+/// division are correctly rounded in every lane width, and no operation is fused, so every
+/// version gives the same bits).
+#[inline(always)]
+fn kernel_block(b: &mut Block, m: usize, uniform: Option<[f64; 4]>) {
+    let m = m.min(BLOCK);
+    match uniform {
+        Some([ih, wnorm, fnorm, _]) => {
+            for q in 0..m {
+                let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * ih);
+                b.w[q] = wnorm * w;
+                b.f[q] = fnorm * gs;
+            }
+        }
+        None => {
+            for q in 0..m {
+                let (w, gs) = quintic(3.0 * b.r2[q].sqrt() * b.ih[q]);
+                b.w[q] *= w;
+                b.f[q] *= gs;
+            }
+        }
+    }
+}
+
+/// The kernel block compiled for AVX2 (4 lanes instead of SSE2's 2).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn kernel_block_avx2(b: &mut Block, m: usize, uniform: Option<[f64; 4]>) {
+    kernel_block(b, m, uniform)
+}
+
+/// The kernel block's signature.
+type KernelBlock = fn(&mut Block, usize, Option<[f64; 4]>);
+
+/// The widest kernel block this CPU runs (AVX-512 was measured slower than AVX2 here:
+/// 1.94–2.01 s against 1.69–1.77 s for the same 200 steps).
+fn kernel_block_dispatch() -> KernelBlock {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return |b, m, u| unsafe { kernel_block_avx2(b, m, u) };
+    }
+    kernel_block
 }
 
 /// Per-particle V, p and (after pass B) the surface stress, for owned and ghost particles.
@@ -201,7 +336,7 @@ pub fn colour(
         let xi = x[i];
         let mut acc = DVec3::ZERO;
         for k in start..start + cnt {
-            let j = s.j[k] as usize;
+            let j = nl.neighbors[k] as usize;
             let alpha = row[kind[j] as usize].alpha;
             if alpha == 0.0 {
                 continue;
@@ -214,7 +349,21 @@ pub fn colour(
     });
 }
 
+/// Marks the particles whose surface stress is non-zero (after the stresses reached the
+/// ghosts), so that pass C skips the zero ones.
+pub fn mark_stressed(s: &mut FusedScratch) {
+    let FusedScratch {
+        stress, stressed, ..
+    } = s;
+    stressed.resize(stress.len(), false);
+    stressed
+        .par_iter_mut()
+        .zip(stress.par_iter())
+        .for_each(|(m, t)| *m = t.0.iter().any(|&c| c != 0.0));
+}
+
 /// Pass C: forces (and de for conduction) of owned particles from the compact rows.
+/// Needs [`mark_stressed`] after the last change of the stresses.
 pub fn forces(
     table: &[FusedPair],
     nt1: usize,
@@ -240,9 +389,11 @@ pub fn forces(
             let st_i = s.stress.get(i).copied().unwrap_or_default();
             let t_i = if has_heat { e[i] / cv[i] } else { 0.0 };
             let mut fi = DVec3::ZERO;
+            // Σ_j F r_ij over the surface pairs, to which Π_i is applied once at the end
+            let mut sum_fd = DVec3::ZERO;
             let mut dei = 0.0;
             for k in start..start + cnt {
-                let j = s.j[k] as usize;
+                let j = nl.neighbors[k] as usize;
                 let tj = kind[j];
                 let pe = &row[tj as usize];
                 let fk = s.f[k];
@@ -255,9 +406,12 @@ pub fn forces(
                     fi += ((vol_i2 + vol_j2) * fk) * (eta * (vi - vest[j]) - p_tilde * d);
                 }
                 if pe.surface {
-                    // (V_i² Π_i + V_j² Π_j)·∇_i W_ij
-                    let t = Sym3::combine(vol_i2, &st_i, vol_j2, &s.stress[j]);
-                    fi += fk * t.mul(d);
+                    // (V_i² Π_i + V_j² Π_j)·∇_i W_ij: the Π_i part is V_i² Π_i·Σ_j F r_ij,
+                    // and Π_j is zero for most neighbours
+                    sum_fd += fk * d;
+                    if s.stressed[j] {
+                        fi += (fk * vol_j2) * s.stress[j].mul(d);
+                    }
                 }
                 if let Some((kc, clamp)) = pe.heat {
                     dei += crate::physics::heat::conduction_multiphase(
@@ -273,6 +427,9 @@ pub fn forces(
                         fk,
                     );
                 }
+            }
+            if s.stressed.get(i).copied().unwrap_or(false) {
+                fi += vol_i2 * st_i.mul(sum_fd);
             }
             *f = fi;
             *de = dei;

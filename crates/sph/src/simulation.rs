@@ -126,7 +126,8 @@ pub struct Snapshot {
     pub step: u64,
     /// Time of the copy.
     pub time: f64,
-    /// Owned particles.
+    /// The state of the owned particles ([`Particles::copy_state_into`]: the fields a data
+    /// file holds; ṽ, f, colour, dρ/dt and de/dt are empty).
     pub particles: Particles,
     /// The box.
     pub domain: Domain,
@@ -449,30 +450,40 @@ impl Simulation {
                 nt1,
                 ff.density_due(self.step),
                 &mut self.particles,
-                &self.nlist,
+                &mut self.nlist,
                 &mut self.fscratch,
             );
             crate::surface_stress::hold_wall_density(ff, &mut self.particles); // wetting
             self.halo.forward(&mut self.particles, Field::Density);
             fused::prepare(ff.multiphase_types(), &self.particles, &mut self.fscratch);
             let t1 = Instant::now();
-            if ff.colour_due(self.step) {
+            let colour_due = ff.colour_due(self.step);
+            // wetting: the corrected per-interface stress (physics::wetting) sums the colour
+            // gradient per phase, and gives the colour vector on the way
+            let per_interface = crate::surface_stress::fused_replaces_colour_pass(ff);
+            if colour_due && !per_interface {
                 fused::colour(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
                 self.halo.forward(&mut self.particles, Field::Colour);
             }
             if ff.has_surface() {
-                fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
-                // wetting: the corrected per-interface stress (physics::wetting)
+                if !per_interface {
+                    fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
+                }
                 crate::surface_stress::fused(
                     ff,
                     table,
-                    &self.particles,
+                    &mut self.particles,
                     &self.nlist,
                     &mut self.fscratch,
                     &mut self.scratch.wall,
                     self.halo.sources(),
+                    colour_due && per_interface,
                 );
+                if colour_due && per_interface {
+                    self.halo.forward(&mut self.particles, Field::Colour);
+                }
             }
+            fused::mark_stressed(&mut self.fscratch);
             let t2 = Instant::now();
             fused::forces(table, nt1, &mut self.particles, &self.nlist, &self.fscratch);
             crate::surface_stress::wall_force(
@@ -810,7 +821,7 @@ impl Simulation {
     fn snapshot(&mut self) {
         match &mut self.last_good {
             Some(snap) => {
-                self.particles.copy_owned_into(&mut snap.particles);
+                self.particles.copy_state_into(&mut snap.particles);
                 snap.step = self.step;
                 snap.time = self.time;
                 snap.domain = self.domain.clone();
@@ -819,7 +830,11 @@ impl Simulation {
                 self.last_good = Some(Snapshot {
                     step: self.step,
                     time: self.time,
-                    particles: self.particles.clone_owned(),
+                    particles: {
+                        let mut p = Particles::default();
+                        self.particles.copy_state_into(&mut p);
+                        p
+                    },
                     domain: self.domain.clone(),
                 })
             }
