@@ -1,16 +1,26 @@
-//! Quick throughput probe: `cargo run --release -p sph --example throughput -- NX STEPS THREADS`
+//! Quick throughput probe:
+//! `cargo run --release -p sph --example throughput -- NX STEPS THREADS [SKIN_H] [ref]`
+//! on the lecture's contact-angle case (case 2); `ref` selects the reference's surface stress
+//! (`sph/surfacetension reference`) instead of the corrected default.
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     let nx: usize = a.get(1).and_then(|s| s.parse().ok()).unwrap_or(121);
     let steps: u64 = a.get(2).and_then(|s| s.parse().ok()).unwrap_or(200);
     let threads: usize = a.get(3).and_then(|s| s.parse().ok()).unwrap_or(2);
     let skin: f64 = a.get(4).and_then(|s| s.parse().ok()).unwrap_or(0.1);
+    let reference = a.get(5).is_some_and(|s| s == "ref");
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap();
     pool.install(|| {
-        let (mut sim, _) = sph::cases::contact_angle(nx, 0.5);
+        let (mut sim, _) = sph::cases::wetting(
+            nx,
+            &sph::cases::WettingCase {
+                reference,
+                ..Default::default()
+            },
+        );
         sim.neighbor.skin = Some(skin * 3.0 / nx as f64);
         let r0 = sim.rebuilds;
         sim.run(10, &mut sph::NoHooks).unwrap();
