@@ -106,6 +106,113 @@ fn prescribed_angle_with_gravity() {
     assert!((got - 60.0).abs() < 3.0, "{got}");
 }
 
+/// The initial cap of `WettingCase::start_angle` (no run): the circle has the half-disc's
+/// area and meets the wall at θ (exact), and the lattice droplet built from it keeps the area
+/// and the angle as the analysis measures it. At nx = 120 the staircase of the lattice gives
+/// at most 0.9° (160°) and 1.1 % area (measured for 20°–160°), hence 1.5° and 2 %; at nx = 40
+/// the lattice cap alone is off by up to 5.8° (135°), which is why the runs below are compared
+/// with the target, not with their own start.
+#[test]
+fn cap_start_has_the_area_and_the_angle() {
+    const NX: usize = 120;
+    const AREA_TOL: f64 = 0.02;
+    const START_TOL: f64 = 1.5;
+    let r = 0.1875;
+    let area0 = 0.5 * std::f64::consts::PI * r * r;
+    for theta in [20.0, 30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0, 160.0] {
+        let (big_r, yc) = cases::cap_of_half_disc_area(r, theta);
+        let t = f64::to_radians(theta);
+        assert!((big_r * big_r * (t - t.sin() * t.cos()) / area0 - 1.0).abs() < 1e-12);
+        assert!(((-yc / big_r).acos() - t).abs() < 1e-12);
+        let case = WettingCase {
+            start_angle: Some(theta),
+            ..WettingCase::default()
+        };
+        let (sim, ylo) = cases::wetting(NX, &case);
+        let p = &sim.particles;
+        let m = p.n_local();
+        let dx = 1.0 / NX as f64;
+        let area = p.kind[..m].iter().filter(|&&k| k == 2).count() as f64 * dx * dx;
+        let xs: Vec<f64> = p.x[..m].iter().map(|x| x.x).collect();
+        let ys: Vec<f64> = p.x[..m].iter().map(|x| x.y).collect();
+        let mut params = ContactAngleParams::new(2u32, dx, WallSurface::Height(ylo));
+        params.wall_type = Some(3);
+        let got = contact_angle(&xs, &ys, &p.kind[..m], &params)
+            .unwrap()
+            .theta_fit_deg;
+        println!("cap {theta}°: lattice angle {got:.2}°, area {area:.5} (half-disc {area0:.5})");
+        assert!((area / area0 - 1.0).abs() < AREA_TOL, "{area} vs {area0}");
+        assert!((got - theta).abs() < START_TOL, "{got} vs {theta}");
+    }
+}
+
+/// Angles outside 45°–135° need the cap start (`WettingCase::start_angle`): from the
+/// half-disc the droplet would spend the whole run spreading or dewetting. Each run starts
+/// on the far side of the target, so the droplet has to move to pass: a droplet that stuck at
+/// its start, went the wrong way or detached fails. Law: Young (θ = the input, or
+/// cos θ = (α_gw − α_dw)/α_gd). The tolerances are the measured equilibrium bias at nx = 40
+/// plus the scatter, not the 2° target: the force balance is off by a few per cent at this
+/// resolution and Young's θ is ill-conditioned near 0° and 180° (dθ = −d(cos θ)/sin θ), and the
+/// droplets are few particles thick (the 30° cap is 4dx high with h = 3dx; the 150° cap of
+/// r = 0.3 is 8.6dx wide). Measured (docs/wetting.md §5, `wetting_scan`): 30° settles at
+/// 23.3° at nx = 40 (`nx=40 t=1.5 theta=30 start=cap`, flat) but 29.7° at nx = 121; 150°
+/// (r = 0.3) at 159.4° at nx = 40 (`nx=40 t=1.0 theta=150 r=0.3 start=135`).
+fn from_cap(wall: WallModel, start: f64, radius: f64) -> WettingCase {
+    WettingCase {
+        wall,
+        start_angle: Some(start),
+        radius,
+        ..WettingCase::default()
+    }
+}
+
+/// The angle input at 30°, started as a 45° cap (measured at T = 0.5: 32.3°, still
+/// spreading; equilibrium at nx = 40 23.3°, so 8°).
+#[test]
+fn prescribed_30_degrees_from_a_45_degree_cap() {
+    const TOL: f64 = 8.0;
+    let wall = WallModel::Angle {
+        theta: 30.0,
+        gd: 1.0,
+    };
+    let (got, umax) = angle(40, &from_cap(wall, 45.0, 0.1875), 0.5);
+    println!("prescribed 30° from a 45° cap: measured {got:.2}°, u_max {umax:.3}");
+    assert!((got - 30.0).abs() < TOL, "{got} vs 30");
+}
+
+/// The angle input at 150° (r = 0.3), started as a 135° cap (measured at T = 0.5: 154.4°;
+/// equilibrium at nx = 40 159.4°, so 11°).
+#[test]
+fn prescribed_150_degrees_from_a_135_degree_cap() {
+    const TOL: f64 = 11.0;
+    let wall = WallModel::Angle {
+        theta: 150.0,
+        gd: 1.0,
+    };
+    let (got, umax) = angle(40, &from_cap(wall, 135.0, 0.3), 0.5);
+    println!("prescribed 150° from a 135° cap: measured {got:.2}°, u_max {umax:.3}");
+    assert!((got - 150.0).abs() < TOL, "{got} vs 150");
+}
+
+/// Pair tensions with another gas–droplet tension, α = 0.5, 0.5, 0.933: Young 150°, reached
+/// from both sides (r = 0.3; measured at T = 0.5: 143.8° from a 135° cap, still dewetting,
+/// and 157.8° from a 165° cap, still spreading; 11° as for the angle input).
+#[test]
+fn pair_tensions_young_150_degrees_from_both_sides() {
+    const TOL: f64 = 11.0;
+    let (gd, gw, dw) = (0.5, 0.5, 0.9330127);
+    let young = physics::wetting::young_angle_deg(gd, gw, dw);
+    for start in [135.0, 165.0] {
+        let wall = WallModel::Tensions { gd, gw, dw };
+        let (got, umax) = angle(40, &from_cap(wall, start, 0.3), 0.5);
+        println!(
+            "α = {gd}, {gw}, {dw} (Young {young:.2}°) from a {start}° cap: measured {got:.2}°, \
+             u_max {umax:.3}"
+        );
+        assert!((got - young).abs() < TOL, "{got} vs {young}");
+    }
+}
+
 /// The reference's stress (`sph/surfacetension/reference`) keeps the reference's miss: case 2
 /// (Young 60°) sits several degrees too high (the reference program gives 64.6° at nx = 60).
 #[test]
