@@ -609,7 +609,7 @@ mod tests {
     /// to 90° jittered by 0.1 dx; within 1.2° at 120° jittered and at 135°–150°; within 2° at
     /// 160°. Why not 0.5° everywhere: `dθ/dR = −(R − R_c cos θ)/(R_c R sin θ)` and
     /// `dθ/dD = D/(R_c R sin θ)` grow as 1/sin θ (−35 and 36 per unit length at 160°,
-    /// R = 0.133, D = 0.328, against −9 and 12 at 120°), so the few hundredths of dx by which
+    /// R = 0.133, D = 0.328, against −10 and 12 at 120°), so the few hundredths of dx by which
     /// the best circle through a digitised (and jittered) arc differs from the generating one
     /// (measured at 160°: radius −0.05 dx, centre 0.08 dx) become 1–1.6°. The half fits (each
     /// sees half the arc) are a looser per-point estimate: within 4° up to 135°.
