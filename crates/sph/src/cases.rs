@@ -207,7 +207,6 @@ pub fn cap_of_half_disc_area(r: f64, theta_deg: f64) -> (f64, f64) {
 /// of the wall surface.
 pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
     let dx = 1.0 / nx as f64;
-    let h = 3.0 * dx;
     let side = 1.0 + 6.0 * dx;
     let domain = Domain::new(
         2,
@@ -247,14 +246,43 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
             fluid_bit
         };
     }
+    install_wetting_physics(
+        &mut sim,
+        case.wall,
+        case.reference,
+        case.c0,
+        dx,
+        wall_bit,
+        (case.gravity, fluid_bit),
+    );
+    (sim, ylo)
+}
+
+/// The physics of the wetting cases ([`wetting`], [`cylinder`]): three phases of ρ = 1, c0,
+/// η = 0.05, γ = 1, p_b = 0 (gas 1, droplet 2, wall 3), h = 3dx, the wall model's tensions
+/// (with `sph/contactangle` for an angle input), the wall group held by `fix setforce 0 0 0`
+/// as the reference's scripts hold theirs (so the rigid-wall model finds it), gravity `g`
+/// towards −y on the group bit given with it (none for g = 0), `fix meso`, and dt from the
+/// viscous, capillary (largest tension; the reference's script leaves α_dw out) and acoustic
+/// limits.
+pub(crate) fn install_wetting_physics(
+    sim: &mut Simulation,
+    wall: WallModel,
+    reference: bool,
+    c0: f64,
+    dx: f64,
+    wall_bit: u32,
+    (gravity, fluid_bit): (f64, u32),
+) {
+    let h = 3.0 * dx;
     let ph = Phase {
         rho0: 1.0,
-        c0: case.c0,
+        c0,
         eta: 0.05,
         gamma: 1.0,
         pb: 0.0,
     };
-    let (gd, gw, dw) = match case.wall {
+    let (gd, gw, dw) = match wall {
         WallModel::Tensions { gd, gw, dw } => (gd, gw, dw),
         WallModel::Angle { gd, .. } => (gd, 0.0, 0.0),
     };
@@ -264,16 +292,16 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         vec![0.0, gd, 0.0, dw],
         vec![0.0, gw, dw, 0.0],
     ];
-    let surface = if case.reference {
+    let surface = if reference {
         StyleKind::SurfaceTensionReference
     } else {
         StyleKind::SurfaceTension
     };
-    let angle = match case.wall {
+    let angle = match wall {
         WallModel::Angle { theta, .. } => Some(theta),
         WallModel::Tensions { .. } => None,
     };
-    multiphase_stack_with(&mut sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
+    multiphase_stack_with(sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
     let mut tmax = gd.max(gw).max(dw);
     if let Some(theta) = angle {
         let ff = sim.forcefield.as_mut().expect("force field");
@@ -294,12 +322,12 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
             region: None,
         },
     });
-    if case.gravity != 0.0 {
+    if gravity != 0.0 {
         sim.add_fix(NamedFix {
             id: "gravity".into(),
             group: fluid_bit,
             fix: Fix::Gravity {
-                magnitude: Value::Const(case.gravity),
+                magnitude: Value::Const(gravity),
                 direction: DVec3::new(0.0, -1.0, 0.0),
             },
         });
@@ -312,9 +340,8 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
     sim.dt = timestep::min_of(&[
         timestep::viscous(dx, 1.0, 0.05),
         timestep::capillary(dx, 1.0, tmax),
-        timestep::acoustic(dx, case.c0),
+        timestep::acoustic(dx, c0),
     ]);
-    (sim, ylo)
 }
 
 /// The reference's square_to_sphere case: a square (2-D) or cube (3-D) of side 0.4 (type 2)

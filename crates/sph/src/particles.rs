@@ -267,27 +267,13 @@ impl Particles {
 
     /// Copies the owned particles into `dst`, reusing its storage (no ghosts).
     pub fn copy_owned_into(&self, dst: &mut Particles) {
-        fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
-            d.clear();
-            d.extend_from_slice(s);
-        }
+        self.copy_state_into(dst);
         let n = self.n_local;
-        put(&mut dst.x, &self.x[..n]);
-        put(&mut dst.v, &self.v[..n]);
         put(&mut dst.vest, &self.vest[..n]);
         put(&mut dst.f, &self.f[..n]);
         put(&mut dst.colour, &self.colour[..n]);
-        put(&mut dst.rho, &self.rho[..n]);
         put(&mut dst.drho, &self.drho[..n]);
-        put(&mut dst.e, &self.e[..n]);
         put(&mut dst.de, &self.de[..n]);
-        put(&mut dst.cv, &self.cv[..n]);
-        put(&mut dst.mass, &self.mass[..n]);
-        put(&mut dst.kind, &self.kind[..n]);
-        put(&mut dst.id, &self.id[..n]);
-        put(&mut dst.mask, &self.mask[..n]);
-        put(&mut dst.image, &self.image[..n]);
-        dst.n_local = n;
     }
 
     /// Copies the state of the owned particles into `dst`, reusing its storage: what a data
@@ -295,10 +281,6 @@ impl Particles {
     /// evaluation recomputes (ṽ, f, colour, dρ/dt, de/dt) are left empty, which saves 88 of
     /// the 196 bytes per particle of a full copy.
     pub fn copy_state_into(&self, dst: &mut Particles) {
-        fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
-            d.clear();
-            d.extend_from_slice(s);
-        }
         let n = self.n_local;
         put(&mut dst.x, &self.x[..n]);
         put(&mut dst.v, &self.v[..n]);
@@ -325,6 +307,12 @@ impl Particles {
     pub fn index_of_id(&self, id: u64) -> Option<usize> {
         self.id[..self.n_local].iter().position(|&t| t == id)
     }
+}
+
+/// Replaces the contents of `d` by `s`, keeping `d`'s storage.
+fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
+    d.clear();
+    d.extend_from_slice(s);
 }
 
 fn copy<T: Copy>(v: &mut [T], n: usize, src: &[u32]) {

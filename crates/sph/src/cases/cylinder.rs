@@ -17,12 +17,9 @@
 //! (`sph/contactangle`); dt from the viscous, capillary (largest α) and acoustic limits.
 //! Without gravity the equilibrium is a circular arc meeting the cylinder at Young's angle.
 
-use super::{multiphase_stack_with, Phase, WallModel};
-use crate::fixes::{Fix, NamedFix, Value};
-use crate::forcefield::Coeff;
+use super::WallModel;
 use crate::lattice::{Lattice, LatticeStyle};
-use crate::physics::StyleKind;
-use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
+use crate::{Boundary, DVec3, Domain, ParticleInit, Simulation};
 use std::f64::consts::PI;
 
 /// The set-up of [`droplet_on_cylinder`].
@@ -204,7 +201,15 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
             fluid_bit
         };
     }
-    install_physics(&mut sim, case.wall, case.reference, case.c0, dx, wall_bit);
+    super::install_wetting_physics(
+        &mut sim,
+        case.wall,
+        case.reference,
+        case.c0,
+        dx,
+        wall_bit,
+        (0.0, 0),
+    );
     (
         sim,
         CylinderGeometry {
@@ -216,77 +221,6 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
             drop_particles: drops,
         },
     )
-}
-
-/// The phases, tensions, wall fix, integrator and time step shared by the cases of this
-/// module (as [`super::wetting`]).
-fn install_physics(
-    sim: &mut Simulation,
-    wall: WallModel,
-    reference: bool,
-    c0: f64,
-    dx: f64,
-    wall_bit: u32,
-) {
-    let h = 3.0 * dx;
-    let ph = Phase {
-        rho0: 1.0,
-        c0,
-        eta: 0.05,
-        gamma: 1.0,
-        pb: 0.0,
-    };
-    let (gd, gw, dw) = match wall {
-        WallModel::Tensions { gd, gw, dw } => (gd, gw, dw),
-        WallModel::Angle { gd, .. } => (gd, 0.0, 0.0),
-    };
-    let a = vec![
-        vec![0.0; 4],
-        vec![0.0, 0.0, gd, gw],
-        vec![0.0, gd, 0.0, dw],
-        vec![0.0, gw, dw, 0.0],
-    ];
-    let surface = if reference {
-        StyleKind::SurfaceTensionReference
-    } else {
-        StyleKind::SurfaceTension
-    };
-    let angle = match wall {
-        WallModel::Angle { theta, .. } => Some(theta),
-        WallModel::Tensions { .. } => None,
-    };
-    multiphase_stack_with(sim, h, &[ph, ph, ph], &a, surface, angle.is_some());
-    let mut tmax = gd.max(gw).max(dw);
-    if let Some(theta) = angle {
-        let ff = sim.forcefield.as_mut().expect("force field");
-        ff.set_coeff(
-            StyleKind::ContactAngle,
-            2,
-            3,
-            Coeff::ContactAngle { theta, against: 1 },
-        )
-        .expect("valid contact angle");
-        tmax = gd;
-    }
-    // the wall is held as the reference's scripts hold theirs, so the rigid-wall model finds it
-    sim.add_fix(NamedFix {
-        id: "wall".into(),
-        group: wall_bit,
-        fix: Fix::SetForce {
-            f: [Some(Value::Const(0.0)); 3],
-            region: None,
-        },
-    });
-    sim.add_fix(NamedFix {
-        id: "integrate".into(),
-        group: 1,
-        fix: Fix::Meso,
-    });
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, 0.05),
-        timestep::capillary(dx, 1.0, tmax),
-        timestep::acoustic(dx, c0),
-    ]);
 }
 
 /// The set-up of [`droplet_on_tilted_wall`].
@@ -380,7 +314,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
             fluid_bit
         };
     }
-    install_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit);
+    super::install_wetting_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit, (0.0, 0));
     (
         sim,
         TiltedGeometry {
