@@ -129,6 +129,55 @@ pub struct ContactAngle {
 /// Fewest fit points accepted (a circle has three parameters).
 pub const MIN_FIT_POINTS: usize = 6;
 
+/// Fits a circle to the points that `first` keeps, then again to those that `again` keeps
+/// given their radial foot on the fitted circle and themselves, until the selection is stable
+/// (at most 10 rounds): a cut by the points' own position through the band of
+/// points around a slanted interface would remove more of the band's outer side and bias the
+/// fit inwards. `what` names the selection in the error when fewer than MIN_FIT_POINTS are left.
+pub(crate) fn fit_selected(
+    fx: &[f64],
+    fy: &[f64],
+    first: impl Fn(f64, f64) -> bool,
+    again: impl Fn([f64; 2], [f64; 2]) -> bool,
+    what: &'static str,
+) -> Result<Circle> {
+    let mut keep: Vec<bool> = (0..fx.len()).map(|k| first(fx[k], fy[k])).collect();
+    let mut rounds = 0;
+    loop {
+        let sx: Vec<f64> = (0..fx.len()).filter(|&k| keep[k]).map(|k| fx[k]).collect();
+        let sy: Vec<f64> = (0..fy.len()).filter(|&k| keep[k]).map(|k| fy[k]).collect();
+        if sx.len() < MIN_FIT_POINTS {
+            return Err(AnalysisError::TooFewPoints {
+                what,
+                found: sx.len(),
+                needed: MIN_FIT_POINTS,
+            });
+        }
+        let mut circle = fit_circle(&sx, &sy)?;
+        circle.points = sx.len();
+        rounds += 1;
+        let [a, b] = circle.center;
+        let next: Vec<bool> = (0..fx.len())
+            .map(|k| {
+                let d = (fx[k] - a).hypot(fy[k] - b);
+                let (px, py) = if d > 0.0 {
+                    (
+                        a + circle.radius * (fx[k] - a) / d,
+                        b + circle.radius * (fy[k] - b) / d,
+                    )
+                } else {
+                    (fx[k], fy[k])
+                };
+                again([px, py], [fx[k], fy[k]])
+            })
+            .collect();
+        if next == keep || rounds >= 10 {
+            return Ok(circle);
+        }
+        keep = next;
+    }
+}
+
 /// Measures the contact angle of a 2-D droplet (module doc for the method).
 ///
 /// # Arguments
@@ -235,42 +284,13 @@ pub fn contact_angle<T: Copy + PartialEq>(
     // first selection by the height of each point, then by the height of its radial foot on
     // the current circle: a horizontal cut through the band of points around a slanted
     // interface would remove more of the band's outer side (biasing the fit inwards)
-    let mut keep: Vec<bool> = fy
-        .iter()
-        .map(|&py| py - wall_p > params.min_height)
-        .collect();
-    let mut circle;
-    let mut rounds = 0;
-    loop {
-        let sx: Vec<f64> = (0..fx.len()).filter(|&k| keep[k]).map(|k| fx[k]).collect();
-        let sy: Vec<f64> = (0..fy.len()).filter(|&k| keep[k]).map(|k| fy[k]).collect();
-        if sx.len() < MIN_FIT_POINTS {
-            return Err(AnalysisError::TooFewPoints {
-                what: "interface points above the minimum height",
-                found: sx.len(),
-                needed: MIN_FIT_POINTS,
-            });
-        }
-        circle = fit_circle(&sx, &sy)?;
-        circle.points = sx.len();
-        rounds += 1;
-        let [a, b] = circle.center;
-        let next: Vec<bool> = (0..fx.len())
-            .map(|k| {
-                let d = (fx[k] - a).hypot(fy[k] - b);
-                let foot = if d > 0.0 {
-                    b + circle.radius * (fy[k] - b) / d
-                } else {
-                    fy[k]
-                };
-                foot - wall_p > params.min_height
-            })
-            .collect();
-        if next == keep || rounds >= 10 {
-            break;
-        }
-        keep = next;
-    }
+    let circle = fit_selected(
+        &fx,
+        &fy,
+        |_, py| py - wall_p > params.min_height,
+        |foot, _| foot[1] - wall_p > params.min_height,
+        "interface points above the minimum height",
+    )?;
     let h = circle.center[1] - wall_p;
     if h.abs() >= circle.radius {
         return Err(AnalysisError::Geometry(

@@ -41,7 +41,7 @@
 //! centre O on which they lie; a circle is fitted to each half (same selection rule) and
 //! intersected with the wall; the intersection on that half's side is its contact point.
 
-use crate::contact_angle::{fit_circle, Circle, FitPoints, MIN_FIT_POINTS};
+use crate::contact_angle::{fit_selected, Circle, FitPoints};
 use crate::{finite, positive, same_len, AnalysisError, Result};
 use std::collections::HashMap;
 
@@ -114,7 +114,7 @@ pub struct CurvedContactAngle {
     pub circle: Circle,
     /// Per contact point, from a circle fitted to that half of the interface (`[0]` left,
     /// `[1]` right as in [`CurvedContactAngle::contact`]); `None` where the half has fewer
-    /// than [`MIN_FIT_POINTS`] points or its circle misses the wall.
+    /// than [`MIN_FIT_POINTS`](crate::contact_angle::MIN_FIT_POINTS) points or its circle misses the wall.
     pub sides: [Option<ContactPoint>; 2],
     /// Arc of the droplet surface spanned by the fit points seen from the fitted centre,
     /// degrees (a short arc makes the fit, and the angle, sensitive to noise).
@@ -231,52 +231,22 @@ pub fn interface_points<T: Copy + PartialEq>(
 fn fit_above_wall(fx: &[f64], fy: &[f64], wall: &CircularWall, min_height: f64) -> Result<Circle> {
     let [cx, cy] = wall.center;
     let dist = |px: f64, py: f64| (px - cx).hypot(py - cy) - wall.radius;
-    let mut keep: Vec<bool> = (0..fx.len())
-        .map(|k| dist(fx[k], fy[k]) > min_height)
-        .collect();
-    let mut rounds = 0;
-    loop {
-        let sx: Vec<f64> = (0..fx.len()).filter(|&k| keep[k]).map(|k| fx[k]).collect();
-        let sy: Vec<f64> = (0..fy.len()).filter(|&k| keep[k]).map(|k| fy[k]).collect();
-        if sx.len() < MIN_FIT_POINTS {
-            return Err(AnalysisError::TooFewPoints {
-                what: "interface points farther than the minimum height from the wall",
-                found: sx.len(),
-                needed: MIN_FIT_POINTS,
-            });
-        }
-        let mut circle = fit_circle(&sx, &sy)?;
-        circle.points = sx.len();
-        rounds += 1;
-        let [a, b] = circle.center;
-        let next: Vec<bool> = (0..fx.len())
-            .map(|k| {
-                let d = (fx[k] - a).hypot(fy[k] - b);
-                let (px, py) = if d > 0.0 {
-                    (
-                        a + circle.radius * (fx[k] - a) / d,
-                        b + circle.radius * (fy[k] - b) / d,
-                    )
-                } else {
-                    (fx[k], fy[k])
-                };
-                // the foot decides; the point itself must also be clear of the wall (a
-                // droplet–gas pair lying along the wall surface has its foot far away)
-                dist(px, py) > min_height && dist(fx[k], fy[k]) > 0.5 * min_height
-            })
-            .collect();
-        if next == keep || rounds >= 10 {
-            return Ok(circle);
-        }
-        keep = next;
-    }
+    fit_selected(
+        fx,
+        fy,
+        |px, py| dist(px, py) > min_height,
+        // the foot decides; the point itself must also be clear of the wall (a droplet–gas
+        // pair lying along the wall surface has its foot far away)
+        |foot, p| dist(foot[0], foot[1]) > min_height && dist(p[0], p[1]) > 0.5 * min_height,
+        "interface points farther than the minimum height from the wall",
+    )
 }
 
 /// The contact angle from given interface points (module doc): fit above `min_height`,
 /// intersect with the wall, then the half fits.
 ///
 /// # Errors
-/// Non-positive wall radius, non-finite `min_height`, fewer than [`MIN_FIT_POINTS`] points
+/// Non-positive wall radius, non-finite `min_height`, fewer than [`MIN_FIT_POINTS`](crate::contact_angle::MIN_FIT_POINTS) points
 /// left, collinear points, a circle that does not cross the wall.
 pub fn contact_angle_from_points(
     fx: &[f64],
