@@ -34,8 +34,11 @@ if [ -n "${REF_LMP:-}" ]; then
     : "${REF_CASE_DIR:?set REF_CASE_DIR to the contact_angle example directory of the reference}"
     mkdir -p "$work/ref" && cp -r "$REF_CASE_DIR"/. "$work/ref/"
     chmod +x "$work/ref"/*.sh 2>/dev/null || true
+    # its droplet.lmp includes ${ndim}-image.lmp (a 3000×3000 image every 100 steps, 27 MB
+    # each); an empty none-image.lmp switches that off, as -var image none does for ours
+    : > "$work/ref/none-image.lmp"
     (cd "$work/ref" && mkdir -p data && "$REF_LMP" -in droplet.lmp -var icase "$icase" -var dname data \
-        -var nx "$nx" > ref.out)
+        -var nx "$nx" -var ndim none > ref.out)
     read -r ref rt rn ratoms < <(rate "$work/ref/ref.out")
     echo "reference: $ref particle-steps/s ($rn steps × $ratoms particles in $rt s)"
     awk -v a="$ours" -v b="$ref" 'BEGIN { printf "ratio:     %.1f×\n", a / b }'
