@@ -53,19 +53,29 @@ fn real_main() -> i32 {
         print!("{}", commands::markdown());
         return 0;
     }
+    let mut threads = rayon::ThreadPoolBuilder::new();
     if let Some(n) = cli.threads {
         if n == 0 {
             eprintln!("error: --threads must be at least 1");
             return 1;
         }
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-        {
-            eprintln!("error: cannot start {n} threads: {e}");
+        threads = threads.num_threads(n);
+    }
+    let pool = match threads.build() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: cannot start the threads: {e}");
             return 1;
         }
-    }
+    };
+    // The script runs on a worker of the pool, so that the engine's parallel loops start
+    // there instead of waking the pool from outside at every loop (at nx = 60 on 1 thread,
+    // 16 % of the run went to those thread switches).
+    pool.install(move || run_script(cli))
+}
+
+/// Runs the input script of `cli` (on the thread pool's worker).
+fn run_script(cli: Cli) -> i32 {
     let screen: Box<dyn Write> = match cli.screen.as_deref() {
         None => Box::new(std::io::stdout()),
         Some("none") => Box::new(std::io::sink()),
