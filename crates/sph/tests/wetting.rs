@@ -166,7 +166,7 @@ fn from_cap(wall: WallModel, start: f64, radius: f64) -> WettingCase {
     }
 }
 
-/// The angle input at 30°, started as a 45° cap (measured at T = 0.5: 32.3°, still
+/// The angle input at 30°, started as a 45° cap (measured at T = 0.5: 32.5°, still
 /// spreading; equilibrium at nx = 40 23.3°, so 8°).
 #[test]
 fn prescribed_30_degrees_from_a_45_degree_cap() {
@@ -180,8 +180,8 @@ fn prescribed_30_degrees_from_a_45_degree_cap() {
     assert!((got - 30.0).abs() < TOL, "{got} vs 30");
 }
 
-/// The angle input at 150° (r = 0.3), started as a 135° cap (measured at T = 0.5: 154.4°;
-/// equilibrium at nx = 40 159.4°, so 11°).
+/// The angle input at 150° (r = 0.3), started as a 135° cap (measured at T = 0.5: 154.1°,
+/// still dewetting; at nx = 40 it reaches 159.4° by T = 1, so 11°).
 #[test]
 fn prescribed_150_degrees_from_a_135_degree_cap() {
     const TOL: f64 = 11.0;
@@ -195,8 +195,8 @@ fn prescribed_150_degrees_from_a_135_degree_cap() {
 }
 
 /// Pair tensions with another gas–droplet tension, α = 0.5, 0.5, 0.933: Young 150°, reached
-/// from both sides (r = 0.3; measured at T = 0.5: 143.8° from a 135° cap, still dewetting,
-/// and 157.8° from a 165° cap, still spreading; 11° as for the angle input).
+/// from both sides (r = 0.3; measured at T = 0.5: 143.5° from a 135° cap, still dewetting,
+/// and 158.1° from a 165° cap, still spreading; 11° as for the angle input).
 #[test]
 fn pair_tensions_young_150_degrees_from_both_sides() {
     const TOL: f64 = 11.0;
