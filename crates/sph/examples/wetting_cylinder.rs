@@ -18,6 +18,8 @@
 //! wall along the box diagonal, tilted by atan(ly/lx) (measured with the flat-wall analysis
 //! in the wall's frame). `diag=1` also prints, at the start and at the end, how the rigid-wall model sees the wall
 //! from the fluid particles next to it ([`wall_view`]).
+mod common;
+
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use meniscus_analysis::contact_angle_curved::{
     contact_angle_on_circle, CircularWall, CurvedParams,
@@ -117,13 +119,8 @@ fn wall_view(
 }
 
 fn main() {
-    let mut kv = std::collections::HashMap::new();
-    for a in std::env::args().skip(1) {
-        if let Some((k, v)) = a.split_once('=') {
-            kv.insert(k.to_string(), v.to_string());
-        }
-    }
-    let num = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().unwrap()).unwrap_or(d);
+    let kv = common::Args::from_env();
+    let num = |k: &str, d: f64| kv.num(k, d);
     let nx = num("nx", 60.0) as usize;
     let t_end = num("t", 1.0);
     let samples = num("samples", 20.0) as usize;
@@ -165,12 +162,12 @@ fn main() {
             young,
             [lx, ly],
             case.c0,
-            kv.contains_key("diag"),
+            kv.has("diag"),
         );
         return;
     }
     let (mut sim, geo) = droplet_on_cylinder(nx, &case);
-    let diag = kv.contains_key("diag");
+    let diag = kv.has("diag");
     let (c, rc, depth) = (geo.center, geo.radius, 2.0 * geo.dx);
     let truth = |x: DVec3| {
         let (rx, ry) = (x.x - c[0], x.y - c[1]);
@@ -202,22 +199,10 @@ fn main() {
     };
     let mut params = CurvedParams::new(2u32, geo.dx, wall_c);
     params.wall_type = Some(3);
-    let mut done = 0;
     let mut late: Vec<[f64; 6]> = Vec::new();
     let t0 = std::time::Instant::now();
-    let mut first = true;
     let mut k_sample = 0;
-    while done < n_steps {
-        let k = per.min(n_steps - done);
-        if first {
-            sim.run(k, &mut NoHooks).unwrap();
-            first = false;
-        } else {
-            for _ in 0..k {
-                sim.step(&mut NoHooks).unwrap();
-            }
-        }
-        done += k;
+    common::in_chunks(&mut sim, n_steps, per, |sim| {
         k_sample += 1;
         let p = &sim.particles;
         let n = p.n_local();
@@ -272,7 +257,7 @@ fn main() {
         if sim.time >= 0.5 * t_end - 1e-12 {
             late.push(row);
         }
-    }
+    });
     if diag {
         wall_view(&sim, geo.dx, truth, ideal, [case.side; 2], "end");
     }
@@ -365,20 +350,9 @@ fn tilted(
     println!("     t    fit°    cap°   u_max");
     let mut params = ContactAngleParams::new(2u32, geo.dx, WallSurface::Height(0.0));
     params.wall_type = Some(3);
-    let (mut done, mut first) = (0, true);
     let mut late: Vec<[f64; 3]> = Vec::new();
     let t0 = std::time::Instant::now();
-    while done < n_steps {
-        let k = per.min(n_steps - done);
-        if first {
-            sim.run(k, &mut NoHooks).unwrap();
-            first = false;
-        } else {
-            for _ in 0..k {
-                sim.step(&mut NoHooks).unwrap();
-            }
-        }
-        done += k;
+    common::in_chunks(&mut sim, n_steps, per, |sim| {
         let p = &sim.particles;
         let n = p.n_local();
         let (xs, ys): (Vec<f64>, Vec<f64>) = p.x[..n].iter().map(|&x| frame(x)).unzip();
@@ -397,7 +371,7 @@ fn tilted(
         if sim.time >= 0.5 * t_end - 1e-12 {
             late.push([fit, cap, umax]);
         }
-    }
+    });
     if diag {
         wall_view(&sim, geo.dx, truth, ideal, box_size, "end");
     }

@@ -12,18 +12,15 @@
 //! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
 //! means over the second half of the run.
+mod common;
+
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use sph::cases::{self, WallModel, WettingCase};
 use sph::*;
 
 fn main() {
-    let mut kv = std::collections::HashMap::new();
-    for a in std::env::args().skip(1) {
-        if let Some((k, v)) = a.split_once('=') {
-            kv.insert(k.to_string(), v.to_string());
-        }
-    }
-    let num = |k: &str, d: f64| kv.get(k).map(|v| v.parse::<f64>().unwrap()).unwrap_or(d);
+    let kv = common::Args::from_env();
+    let num = |k: &str, d: f64| kv.num(k, d);
     let nx = num("nx", 60.0) as usize;
     let t_end = num("t", 0.5);
     let samples = num("samples", 20.0) as usize;
@@ -107,21 +104,9 @@ fn main() {
         }
     }
     println!("    t   fit°    cap°   u_max   u_rms  rho_g,min(CL) rho_min(all)");
-    let mut done = 0;
     let mut late: Vec<[f64; 6]> = Vec::new();
     let t0 = std::time::Instant::now();
-    let mut first = true;
-    while done < n_steps {
-        let k = per.min(n_steps - done);
-        if first {
-            sim.run(k, &mut NoHooks).unwrap();
-            first = false;
-        } else {
-            for _ in 0..k {
-                sim.step(&mut NoHooks).unwrap();
-            }
-        }
-        done += k;
+    common::in_chunks(&mut sim, n_steps, per, |sim| {
         let p = &sim.particles;
         let n = p.n_local();
         let xs: Vec<f64> = p.x[..n].iter().map(|x| x.x).collect();
@@ -176,7 +161,7 @@ fn main() {
         if sim.time >= 0.5 * t_end - 1e-12 {
             late.push([fit, cap, umax, urms, rho_cl, sim.time]);
         }
-    }
+    });
     // drift of the fit angle over the window: least-squares slope, degrees per unit time
     let slope = {
         let k = late.len() as f64;

@@ -1,0 +1,64 @@
+//! Shared by the wetting examples: `key=value` arguments, and a run looked at in equal chunks.
+#![allow(dead_code)]
+
+use sph::{NoHooks, Simulation};
+use std::collections::HashMap;
+
+/// The `key=value` arguments of the command line.
+pub struct Args(HashMap<String, String>);
+
+impl Args {
+    /// Reads `key=value` arguments (others are ignored).
+    pub fn from_env() -> Self {
+        Args(
+            std::env::args()
+                .skip(1)
+                .filter_map(|a| {
+                    a.split_once('=')
+                        .map(|(k, v)| (k.to_string(), v.to_string()))
+                })
+                .collect(),
+        )
+    }
+
+    /// The value of `key`, if given.
+    pub fn get(&self, key: &str) -> Option<&String> {
+        self.0.get(key)
+    }
+
+    /// Whether `key` is given.
+    pub fn has(&self, key: &str) -> bool {
+        self.0.contains_key(key)
+    }
+
+    /// The number `key`, or `default`; panics with the key's name on a malformed number.
+    pub fn num(&self, key: &str, default: f64) -> f64 {
+        self.0.get(key).map_or(default, |v| {
+            v.parse()
+                .unwrap_or_else(|_| panic!("{key}={v}: not a number"))
+        })
+    }
+}
+
+/// Advances `sim` by `n_steps` steps in chunks of `per` (the first chunk through `run`, which
+/// sets up; the others step by step, as one run) and calls `sample` after each chunk.
+pub fn in_chunks(
+    sim: &mut Simulation,
+    n_steps: u64,
+    per: u64,
+    mut sample: impl FnMut(&Simulation),
+) {
+    let mut done = 0;
+    while done < n_steps {
+        let k = per.min(n_steps - done);
+        if done == 0 {
+            sim.run(k, &mut NoHooks).unwrap();
+        } else {
+            for _ in 0..k {
+                sim.step(&mut NoHooks).unwrap();
+            }
+        }
+        done += k;
+        sample(sim);
+    }
+}
