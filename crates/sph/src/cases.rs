@@ -239,13 +239,7 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         p.mass = dx * dx;
         sim.add_particle(p).expect("valid particle");
     }
-    for i in 0..sim.particles.n_local() {
-        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
-            wall_bit
-        } else {
-            fluid_bit
-        };
-    }
+    group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
     install_wetting_physics(
         &mut sim,
         case.wall,
@@ -256,6 +250,15 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         (case.gravity, fluid_bit),
     );
     (sim, ylo)
+}
+
+/// Puts the particles of type 3 (the wall) into group `wall_bit` and all others into
+/// `fluid_bit`.
+pub(crate) fn group_wall_and_fluid(sim: &mut Simulation, wall_bit: u32, fluid_bit: u32) {
+    let p = &mut sim.particles;
+    for i in 0..p.n_local() {
+        p.mask[i] |= if p.kind[i] == 3 { wall_bit } else { fluid_bit };
+    }
 }
 
 /// The physics of the wetting cases ([`wetting`], [`cylinder`]): three phases of ρ = 1, c0,

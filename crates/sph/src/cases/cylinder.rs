@@ -194,13 +194,7 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
             k += 1;
         }
     }
-    for i in 0..sim.particles.n_local() {
-        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
-            wall_bit
-        } else {
-            fluid_bit
-        };
-    }
+    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
     super::install_wetting_physics(
         &mut sim,
         case.wall,
@@ -307,13 +301,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
         p.mass = dx * dx;
         sim.add_particle(p).expect("valid particle");
     }
-    for i in 0..sim.particles.n_local() {
-        sim.particles.mask[i] |= if sim.particles.kind[i] == 3 {
-            wall_bit
-        } else {
-            fluid_bit
-        };
-    }
+    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
     super::install_wetting_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit, (0.0, 0));
     (
         sim,
