@@ -436,3 +436,42 @@ pub fn forces(
             *drho = 0.0;
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The AVX2 kernel block gives the same bits as the portable one, with per-candidate
+    /// numbers and with the uniform ones, for distances inside and beyond the support and
+    /// coincident particles.
+    #[test]
+    fn simd_kernel_block_matches_portable_bit_for_bit() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            let h = 0.03_f64;
+            let fill = |b: &mut Block| {
+                for q in 0..BLOCK {
+                    let r = h * (q as f64 / 40.0) * (1.0 + 1e-3 * (q as f64 * 1.7).sin());
+                    b.r2[q] = r * r;
+                    b.ih[q] = if q % 7 == 3 { 1e300 } else { 1.0 / h };
+                    b.w[q] = 1.0 + q as f64;
+                    b.f[q] = 2.0 - q as f64;
+                }
+            };
+            for uniform in [None, Some([1.0 / h, 3.0, -5.0, h * h])] {
+                for m in [1, 5, 37, BLOCK] {
+                    let (mut a, mut b) = (Block::default(), Block::default());
+                    fill(&mut a);
+                    fill(&mut b);
+                    kernel_block(&mut a, m, uniform);
+                    // SAFETY: AVX2 checked above.
+                    unsafe { kernel_block_avx2(&mut b, m, uniform) };
+                    for q in 0..BLOCK {
+                        assert_eq!(a.w[q].to_bits(), b.w[q].to_bits(), "w[{q}], m = {m}");
+                        assert_eq!(a.f[q].to_bits(), b.f[q].to_bits(), "f[{q}], m = {m}");
+                    }
+                }
+            }
+        }
+    }
+}
