@@ -107,6 +107,93 @@ fn lecture_contact_angle_at_tiny_resolution() {
     assert!(out.join("droplet.dat").exists());
 }
 
+/// The angle input through the lecture's own script: `droplet.lmp` with `sph/contactangle`
+/// added to its `pair_style` line and one `pair_coeff` line, at nx = 40, case 2 (whose pair
+/// tensions alone give Young's 60°). Law: the droplet meets the wall at the input 45°.
+/// Measured: 45.19° (mean of the circle-fit column of `angle-run.dat` over the second half of
+/// the run, 6 frames, scatter 1.2° between them); the same script without the two lines sits
+/// at 58.9° (README's first command). Tolerance 3.5°: three times that scatter, well short of
+/// the 14° by which a script that ignored the contact-angle line would miss.
+#[test]
+fn angle_input_through_the_lecture_script() {
+    let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/contact_angle");
+    let mut run = Run::new("contact_angle_input");
+    for f in [
+        "droplet.lmp",
+        "case1.lmp",
+        "case2.lmp",
+        "common.lmp",
+        "settimestep.lmp",
+    ] {
+        let mut text = std::fs::read_to_string(ex.join(f)).unwrap();
+        if f == "droplet.lmp" {
+            let style = "sph/taitwater/multiphase sph/surfacetension\n";
+            assert!(
+                text.contains(style),
+                "droplet.lmp's pair_style line changed"
+            );
+            text = text.replacen(
+                style,
+                "sph/taitwater/multiphase sph/surfacetension sph/contactangle\n",
+                1,
+            );
+            let coeff = "pair_coeff    * * sph/surfacetension ${h}\n";
+            assert!(
+                text.contains(coeff),
+                "droplet.lmp's surfacetension coefficient changed"
+            );
+            text = text.replacen(
+                coeff,
+                "pair_coeff    * * sph/surfacetension ${h}\npair_coeff    ${drop} ${wall} sph/contactangle 45 ${gas}\n",
+                1,
+            );
+        }
+        run = run.file(f, &text);
+    }
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .current_dir(&run.dir)
+        .args([
+            "-in",
+            "droplet.lmp",
+            "-var",
+            "icase",
+            "2",
+            "-var",
+            "dname",
+            "out",
+            "-var",
+            "nx",
+            "40",
+            "-var",
+            "image",
+            "none",
+            "-log",
+            "none",
+            "--threads",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{}\n{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = std::fs::read_to_string(run.dir.join("out/angle-run.dat")).unwrap();
+    let fit: Vec<f64> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+        .collect();
+    let late = &fit[fit.len() / 2..];
+    let mean = late.iter().sum::<f64>() / late.len() as f64;
+    assert!(
+        (mean - 45.0).abs() < 3.5,
+        "angle {mean:.2}° for the input 45°: {fit:?}"
+    );
+}
+
 #[test]
 fn dump_custom_columns_sorted_ids_and_counts() {
     let s = format!(
