@@ -63,6 +63,11 @@ pub struct FusedScratch {
     xk: Vec<[f64; 4]>,
     /// inv_h, w_norm, f_norm, h² per type pair (pass A).
     small: Vec<[f64; 4]>,
+    /// Per type: all its pairs have the same four numbers of `small` (pass A).
+    uniform: Vec<bool>,
+    /// Per chunk of pass A: the copy of the row being partitioned and its rejected
+    /// candidates, kept between steps so that the step loop does not allocate.
+    row_bufs: Vec<(Vec<u32>, Vec<u32>)>,
 }
 
 /// Quintic spline with support 1 in s = 3q ∈ [0, 3): returns (w(s), g(s)/s) without
@@ -111,15 +116,15 @@ pub fn density_and_pairs(
         .extend(table.iter().map(|e| [e.inv_h, e.w_norm, e.f_norm, e.h2]));
     // Types whose pairs with every type (1..) have the same four numbers (one cutoff, all
     // summed: the reference's multiphase examples) need no table lookup per candidate.
-    let uniform: Vec<bool> = (0..nt1)
-        .map(|ti| {
-            let row = &s.small[ti * nt1..(ti + 1) * nt1];
-            row.iter().skip(1).all(|e| *e == row[ti])
-        })
-        .collect();
+    s.uniform.clear();
+    s.uniform.extend((0..nt1).map(|ti| {
+        let row = &s.small[ti * nt1..(ti + 1) * nt1];
+        row.iter().skip(1).all(|e| *e == row[ti])
+    }));
     // Split the aligned pair arrays into per-particle rows, in chunks of particles.
     const CHUNK: usize = 256;
-    let (xk, small) = (&s.xk, &s.small);
+    s.row_bufs.resize_with(n.div_ceil(CHUNK), Default::default);
+    let (xk, small, uniform) = (&s.xk, &s.small, &s.uniform);
     let rows: Vec<(usize, usize, &mut [u32], &mut [f64])> =
         row_blocks(offsets, CHUNK, &mut nl.neighbors)
             .into_iter()
@@ -136,15 +141,15 @@ pub fn density_and_pairs(
         .zip(count_chunks.drain(..))
         .zip(rho_chunks.drain(..))
         .zip(mixed_chunks.drain(..))
+        .zip(s.row_bufs.iter_mut())
         .collect();
     // Position and type packed per particle, and the four numbers pass A needs per type
     // pair, so that each candidate touches one 32-byte record and one small table entry.
     let wide = kernel_block_dispatch();
-    work.into_par_iter()
-        .for_each(|((((i0, i1, jrows, frows), cnt), rho), mixed)| {
+    work.into_par_iter().for_each(
+        |(((((i0, i1, jrows, frows), cnt), rho), mixed), (copy, rej))| {
             let base = offsets[i0] as usize;
             let mut blk = Block::default();
-            let (mut copy, mut rej) = (Vec::new(), Vec::new());
             for i in i0..i1 {
                 let ti = kind[i] as usize;
                 let tab = &small[ti * nt1..(ti + 1) * nt1];
@@ -211,7 +216,8 @@ pub fn density_and_pairs(
                     rho[i - i0] = mass[i] * wsum;
                 }
             }
-        });
+        },
+    );
 }
 
 /// Candidates per kernel block of pass A.
