@@ -125,14 +125,7 @@ fn main() {
     let t_end = num("t", 1.0);
     let samples = num("samples", 20.0) as usize;
     let gd = num("gd", 1.0);
-    let (wall, young) = if let Some(theta) = kv.get("theta") {
-        let theta: f64 = theta.parse().unwrap();
-        (WallModel::Angle { theta, gd }, theta)
-    } else {
-        let (gw, dw) = (num("gw", 1.0), num("dw", 0.5));
-        let young = physics::wetting::young_angle_deg(gd, gw, dw);
-        (WallModel::Tensions { gd, gw, dw }, young)
-    };
+    let (wall, young) = common::wall_model(&kv);
     let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());
     let case = CylinderCase {
         wall,

@@ -15,7 +15,7 @@
 mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
-use sph::cases::{self, WallModel, WettingCase};
+use sph::cases::{self, WettingCase};
 use sph::*;
 
 fn main() {
@@ -26,14 +26,7 @@ fn main() {
     let samples = num("samples", 20.0) as usize;
     let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());
     let gd = num("gd", 1.0);
-    let (wall, young) = if let Some(theta) = kv.get("theta") {
-        let theta: f64 = theta.parse().unwrap();
-        (WallModel::Angle { theta, gd }, theta)
-    } else {
-        let (gw, dw) = (num("gw", 1.0), num("dw", 0.5));
-        let young = physics::wetting::young_angle_deg(gd, gw, dw);
-        (WallModel::Tensions { gd, gw, dw }, young)
-    };
+    let (wall, young) = common::wall_model(&kv);
     let start = kv.get("start").cloned().unwrap_or_else(|| "disc".into());
     let start_angle = match start.as_str() {
         "disc" => None,

@@ -40,6 +40,21 @@ impl Args {
     }
 }
 
+/// The wall model of the arguments and its Young angle: `theta=` (the angle input, with
+/// `gd=`) or the pair tensions `gd= gw= dw=` (default 1, 1, 0.5: the lecture's case 2).
+pub fn wall_model(kv: &Args) -> (sph::cases::WallModel, f64) {
+    use sph::cases::WallModel;
+    let gd = kv.num("gd", 1.0);
+    if kv.has("theta") {
+        let theta = kv.num("theta", 90.0);
+        (WallModel::Angle { theta, gd }, theta)
+    } else {
+        let (gw, dw) = (kv.num("gw", 1.0), kv.num("dw", 0.5));
+        let young = sph::physics::wetting::young_angle_deg(gd, gw, dw);
+        (WallModel::Tensions { gd, gw, dw }, young)
+    }
+}
+
 /// Advances `sim` by `n_steps` steps in chunks of `per` (the first chunk through `run`, which
 /// sets up; the others step by step, as one run) and calls `sample` after each chunk.
 pub fn in_chunks(
