@@ -208,15 +208,7 @@ pub fn cap_of_half_disc_area(r: f64, theta_deg: f64) -> (f64, f64) {
 pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
     let dx = 1.0 / nx as f64;
     let side = 1.0 + 6.0 * dx;
-    let domain = Domain::new(
-        2,
-        DVec3::new(0.0, 0.0, -1e-3),
-        DVec3::new(side, side, 1e-3),
-        [Boundary::Periodic; 3],
-    );
-    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
-    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
-    lat.origin = [0.5, 0.5, 0.0];
+    let (mut sim, domain, lat) = wetting_box(side, side, dx);
     let (ylo, yhi) = (3.0 * dx, 1.0 + 3.0 * dx);
     let xc = 0.5 * side;
     let wall_bit = sim.groups.find_or_create("wall").expect("group");
@@ -250,6 +242,21 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         (case.gravity, fluid_bit),
     );
     (sim, ylo)
+}
+
+/// The 2-D periodic box `[0, lx] × [0, ly]` of the wetting cases with three types, and the
+/// square lattice of spacing `dx` offset by half a spacing (`lattice sq dx origin 0.5 0.5`).
+pub(crate) fn wetting_box(lx: f64, ly: f64, dx: f64) -> (Simulation, Domain, Lattice) {
+    let domain = Domain::new(
+        2,
+        DVec3::new(0.0, 0.0, -1e-3),
+        DVec3::new(lx, ly, 1e-3),
+        [Boundary::Periodic; 3],
+    );
+    let sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
+    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
+    lat.origin = [0.5, 0.5, 0.0];
+    (sim, domain, lat)
 }
 
 /// Puts the particles of type 3 (the wall) into group `wall_bit` and all others into

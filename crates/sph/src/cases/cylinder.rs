@@ -18,8 +18,7 @@
 //! Without gravity the equilibrium is a circular arc meeting the cylinder at Young's angle.
 
 use super::WallModel;
-use crate::lattice::{Lattice, LatticeStyle};
-use crate::{Boundary, DVec3, Domain, ParticleInit, Simulation};
+use crate::{DVec3, ParticleInit, Simulation};
 use std::f64::consts::PI;
 
 /// The set-up of [`droplet_on_cylinder`].
@@ -143,15 +142,7 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
     let dx = case.side / nx as f64;
     let h = 3.0 * dx;
     let side = case.side;
-    let domain = Domain::new(
-        2,
-        DVec3::new(0.0, 0.0, -1e-3),
-        DVec3::new(side, side, 1e-3),
-        [Boundary::Periodic; 3],
-    );
-    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
-    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
-    lat.origin = [0.5, 0.5, 0.0];
+    let (mut sim, domain, lat) = super::wetting_box(side, side, dx);
     let rc = case.cylinder_radius;
     let center = [0.5 * side, 0.4 * side];
     let (rd, dist) = drop_on_circle(rc, case.start_angle, case.drop_area);
@@ -267,15 +258,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
     let [lx, ly] = case.box_size;
-    let domain = Domain::new(
-        2,
-        DVec3::new(0.0, 0.0, -1e-3),
-        DVec3::new(lx, ly, 1e-3),
-        [Boundary::Periodic; 3],
-    );
-    let mut sim = Simulation::new(domain.clone(), 3, false).expect("valid box");
-    let mut lat = Lattice::new(LatticeStyle::Sq, dx, false, 2);
-    lat.origin = [0.5, 0.5, 0.0];
+    let (mut sim, domain, lat) = super::wetting_box(lx, ly, dx);
     let len = lx.hypot(ly);
     let tangent = [lx / len, ly / len];
     let normal = [-tangent[1], tangent[0]];
