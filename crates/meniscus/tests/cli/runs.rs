@@ -33,10 +33,11 @@ compute cg all meso_colorgradient/atom
 timestep 1e-3
 ";
 
-#[test]
-fn lecture_contact_angle_at_tiny_resolution() {
+/// The lecture's contact-angle scripts (examples/contact_angle) in a fresh run directory, each
+/// passed through `edit(name, text)`.
+fn lecture_scripts(name: &str, edit: impl Fn(&str, String) -> String) -> Run {
     let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/contact_angle");
-    let mut run = Run::new("contact_angle");
+    let mut run = Run::new(name);
     for f in [
         "droplet.lmp",
         "case1.lmp",
@@ -46,8 +47,14 @@ fn lecture_contact_angle_at_tiny_resolution() {
         "2d-image.lmp",
     ] {
         let text = std::fs::read_to_string(ex.join(f)).unwrap();
-        run = run.file(f, &text);
+        run = run.file(f, &edit(f, text));
     }
+    run
+}
+
+#[test]
+fn lecture_contact_angle_at_tiny_resolution() {
+    let run = lecture_scripts("contact_angle", |_, text| text);
     let r = run.run(&[]);
     let _ = r;
     let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"));
@@ -116,16 +123,7 @@ fn lecture_contact_angle_at_tiny_resolution() {
 /// the 14° by which a script that ignored the contact-angle line would miss.
 #[test]
 fn angle_input_through_the_lecture_script() {
-    let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/contact_angle");
-    let mut run = Run::new("contact_angle_input");
-    for f in [
-        "droplet.lmp",
-        "case1.lmp",
-        "case2.lmp",
-        "common.lmp",
-        "settimestep.lmp",
-    ] {
-        let mut text = std::fs::read_to_string(ex.join(f)).unwrap();
+    let run = lecture_scripts("contact_angle_input", |f, mut text| {
         if f == "droplet.lmp" {
             let style = "sph/taitwater/multiphase sph/surfacetension\n";
             assert!(
@@ -148,8 +146,8 @@ fn angle_input_through_the_lecture_script() {
                 1,
             );
         }
-        run = run.file(f, &text);
-    }
+        text
+    });
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
         .current_dir(&run.dir)
         .args([
