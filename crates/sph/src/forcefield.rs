@@ -535,6 +535,15 @@ impl ForceField {
         &self.mp_types
     }
 
+    /// The equation of state of type `kind`, whichever Tait style set it
+    /// (`sph/taitwater/multiphase`, `sph/taitwater`, `sph/taitwater/morris`).
+    pub fn tait_type(&self, kind: u32) -> Option<TaitType> {
+        let k = kind as usize;
+        [&self.mp_types, &self.tait_types, &self.morris_types]
+            .iter()
+            .find_map(|t| t.get(k).copied().flatten())
+    }
+
     /// The table of the fused multiphase passes, when every style is a quintic multiphase
     /// style and every pair uses one cutoff for all its terms (see [`crate::fused`]).
     pub fn fused_table(&self) -> Option<Vec<FusedPair>> {

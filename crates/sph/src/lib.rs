@@ -11,6 +11,7 @@
 //! [`Simulation::run`], observing it through [`Hooks`].
 
 pub mod cases;
+pub mod compression;
 pub mod domain;
 pub mod error;
 pub mod fixes;

@@ -411,8 +411,39 @@ fn chunk_loop(
             out.message(&format!("{name:<9}| {s:>10.4} | {pct:5.1}"));
         }
         out.message("");
+        compression_warnings(sim, interp);
     }
     Ok(())
+}
+
+/// Mean density deviation of a fluid above which the run warns. Weakly compressible SPH
+/// assumes about 1 %. With the lecture's c = 10 the case-2 droplet (60°) sits at 3.1–3.5 % and
+/// no warning is printed; the case-1 droplet (120°) at 6.1–6.6 % still lands within 0.4° of
+/// Young at nx = 121, but the 135°–160° droplets at about 7 % miss by 2–10° (docs/wetting.md
+/// §5.1), so the warning starts below that.
+const COMPRESSION_WARNING: f64 = 0.05;
+
+/// A warning for each fluid type whose mean density is more than 5 % off its ρ₀, with the
+/// sound speed that would bring it to 1 % (Morris, Fox & Zhu 1997: δ ∝ 1/c²).
+fn compression_warnings(sim: &Simulation, interp: &mut Interpreter) {
+    for c in sph::compression::phase_compression(sim) {
+        if c.mean.abs() > COMPRESSION_WARNING {
+            interp.output().message(&format!(
+                "WARNING: type {} is on average {:.1} % {} than its rho0 = {} (largest \
+                 deviation {:.1} %): weakly compressible SPH assumes about 1 %, and at this \
+                 level shapes and contact angles can be biased by degrees; its sound speed c0 = {} \
+                 is too low for the pressures of this flow, c0 = {:.3} would give 1 % \
+                 (Morris, Fox & Zhu 1997)",
+                c.kind,
+                100.0 * c.mean.abs(),
+                if c.mean > 0.0 { "denser" } else { "lighter" },
+                meniscus_io::fmt_g(c.rho0),
+                100.0 * c.max_abs,
+                meniscus_io::fmt_g(c.c0),
+                c.sound_speed_for(0.01),
+            ));
+        }
+    }
 }
 
 /// A failed set-up or step: on a blow-up the last good state goes next to the log.

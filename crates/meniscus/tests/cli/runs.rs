@@ -380,3 +380,68 @@ fn list_commands_help_and_version() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
 }
+
+/// Runs the lecture's droplet.lmp (case 2, nx = 40, no images) with the droplet's and the
+/// gas's sound speed set to `c`, and returns what the program printed.
+fn lecture_case2_with_sound_speed(c: f64) -> String {
+    let run = lecture_scripts(&format!("compression_c{c}"), |f, text| {
+        if f != "common.lmp" {
+            return text;
+        }
+        for v in ["c_g", "c_d"] {
+            let line = format!("variable      {v} equal 10.0\n");
+            assert!(text.contains(&line), "common.lmp's {v} line changed");
+        }
+        text.replace("equal 10.0\n", &format!("equal {c}\n"))
+    });
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .current_dir(&run.dir)
+        .args([
+            "-in",
+            "droplet.lmp",
+            "-var",
+            "icase",
+            "2",
+            "-var",
+            "dname",
+            "out",
+        ])
+        .args(["-var", "nx", "40", "-var", "image", "none", "-log", "none"])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(
+        o.status.success(),
+        "{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    out
+}
+
+/// The weakly compressible check after a run. Law: under a fixed pressure (here the
+/// droplet's Laplace pressure α/R) the Tait EOS compresses a fluid by δ ≈ p/(ρ₀c²), so halving
+/// the sound speed quadruples δ. Measured: case 2 at nx = 40 with the lecture's c = 10 has the
+/// droplet 3.1 % dense (below the 5 % threshold: no warning); with c = 5 it is about four times
+/// that, so the program must warn about type 2 (the droplet) and only it, and the sound speed it
+/// suggests for 1 % must be close to the one the c = 10 run implies, 10·√3.1 ≈ 17.7. The band
+/// 14–22 allows for the Tait law's nonlinearity at 12 % and the softer droplet's other shape.
+#[test]
+fn compressed_droplet_warns_with_the_sound_speed_that_fixes_it() {
+    let stiff = lecture_case2_with_sound_speed(10.0);
+    assert!(!stiff.contains("WARNING: type"), "{stiff}");
+    let soft = lecture_case2_with_sound_speed(5.0);
+    let warnings: Vec<&str> = soft
+        .lines()
+        .filter(|l| l.starts_with("WARNING: type"))
+        .collect();
+    assert_eq!(warnings.len(), 1, "{soft}");
+    let w = warnings[0];
+    assert!(w.starts_with("WARNING: type 2 is on average"), "{w}");
+    let suggested: f64 = w
+        .split("c0 = ")
+        .nth(2)
+        .and_then(|s| s.split_whitespace().next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no suggested sound speed in: {w}"));
+    assert!((14.0..22.0).contains(&suggested), "{w}");
+}
