@@ -178,22 +178,33 @@ pub(crate) fn fit_selected(
     }
 }
 
-/// Measures the contact angle of a 2-D droplet (module doc for the method).
-///
-/// # Arguments
-/// * `x`, `y`, `types`: particle positions and types (equal lengths).
-/// * `params`: droplet and wall description, see [`ContactAngleParams`].
+/// The droplet's interface points and wall, in the frame where the droplet sits above the
+/// wall (`y' = y` for a bottom wall, `−y` for a top one): what the circle fit of
+/// [`contact_angle`] and other shape fits (the Young–Laplace profile of
+/// [`crate::sessile::fit_profile_angle`]) are fitted to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InterfacePoints {
+    /// Interface points `[x, y']` (module doc, [`FitPoints`]).
+    pub points: Vec<[f64; 2]>,
+    /// The wall surface `y'`.
+    pub wall: f64,
+    /// Indices of the droplet particles.
+    pub droplet: Vec<usize>,
+    /// `1` for a bottom wall, `−1` for a top wall: `y' = side·y`.
+    pub side: f64,
+}
+
+/// Finds the interface points of a 2-D droplet and its wall surface (module doc).
 ///
 /// # Errors
-/// Unequal slice lengths; non-positive spacing or radius; no wall particles below the
-/// droplet (detection); fewer than [`MIN_FIT_POINTS`] fit points; an empty first layer; a
-/// fitted circle that does not reach the wall line.
-pub fn contact_angle<T: Copy + PartialEq>(
+/// Unequal slice lengths; non-positive spacing or radius; no droplet particles; no wall
+/// particles below the droplet (detection).
+pub fn interface_points<T: Copy + PartialEq>(
     x: &[f64],
     y: &[f64],
     types: &[T],
     params: &ContactAngleParams<T>,
-) -> Result<ContactAngle> {
+) -> Result<InterfacePoints> {
     let n = x.len();
     same_len("y", y.len(), n)?;
     same_len("types", types.len(), n)?;
@@ -281,6 +292,36 @@ pub fn contact_angle<T: Copy + PartialEq>(
             fy.push(py);
         }
     }
+    Ok(InterfacePoints {
+        points: fx.into_iter().zip(fy).map(|(a, b)| [a, b]).collect(),
+        wall: wall_p,
+        droplet: drops,
+        side: s,
+    })
+}
+
+/// Measures the contact angle of a 2-D droplet (module doc for the method).
+///
+/// # Arguments
+/// * `x`, `y`, `types`: particle positions and types (equal lengths).
+/// * `params`: droplet and wall description, see [`ContactAngleParams`].
+///
+/// # Errors
+/// Unequal slice lengths; non-positive spacing or radius; no wall particles below the
+/// droplet (detection); fewer than [`MIN_FIT_POINTS`] fit points; an empty first layer; a
+/// fitted circle that does not reach the wall line.
+pub fn contact_angle<T: Copy + PartialEq>(
+    x: &[f64],
+    y: &[f64],
+    types: &[T],
+    params: &ContactAngleParams<T>,
+) -> Result<ContactAngle> {
+    let dx = positive("spacing", params.spacing)?;
+    let found = interface_points(x, y, types, params)?;
+    let (s, wall_p, drops) = (found.side, found.wall, &found.droplet);
+    let yp = |i: usize| s * y[i];
+    let fx: Vec<f64> = found.points.iter().map(|p| p[0]).collect();
+    let fy: Vec<f64> = found.points.iter().map(|p| p[1]).collect();
     // first selection by the height of each point, then by the height of its radial foot on
     // the current circle: a horizontal cut through the band of points around a slanted
     // interface would remove more of the band's outer side (biasing the fit inwards)

@@ -17,6 +17,7 @@
 mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
+use meniscus_analysis::sessile::fit_droplet_profile;
 use sph::cases::{self, WettingCase};
 use sph::*;
 
@@ -113,7 +114,12 @@ fn main() {
         }
     }
     println!("    t   fit°    cap°   u_max   u_rms  rho_g,min(CL) rho_min(all)");
-    let mut late: Vec<[f64; 8]> = Vec::new();
+    let mut late: Vec<[f64; 9]> = Vec::new();
+    let ell = if case.gravity != 0.0 && case.weightless_gas {
+        Some((gd / case.gravity).sqrt())
+    } else {
+        None
+    };
     let t0 = std::time::Instant::now();
     common::in_chunks(&mut sim, n_steps, per, |sim| {
         let p = &sim.particles;
@@ -123,6 +129,9 @@ fn main() {
         let mut params = ContactAngleParams::new(2u32, dx, WallSurface::Height(ylo));
         params.wall_type = Some(3);
         let ca = contact_angle(&xs, &ys, &p.kind[..n], &params);
+        let prof = ell
+            .and_then(|l| fit_droplet_profile(&xs, &ys, &p.kind[..n], &params, l).ok())
+            .map_or(f64::NAN, |f| f.theta_deg);
         let fluid: Vec<usize> = (0..n).filter(|&i| p.kind[i] != 3).collect();
         let imax = fluid
             .iter()
@@ -171,7 +180,7 @@ fn main() {
             sim.time
         );
         if sim.time >= 0.5 * t_end - 1e-12 {
-            late.push([fit, cap, umax, urms, rho_cl, sim.time, hw, ww]);
+            late.push([fit, cap, umax, urms, rho_cl, sim.time, hw, ww, prof]);
         }
     });
     // drift of the fit angle over the window: least-squares slope, degrees per unit time
@@ -219,14 +228,17 @@ fn main() {
         let theta_h = angle_from_height(m(6), area, ell).unwrap_or(f64::NAN);
         println!(
             "SESSILE Bo={:.3} height={:.4} (Young-Laplace {:.4}, circle {:.4}) base={:.4} \
-             (Young-Laplace {:.4}, circle {:.4}) theta_from_height={theta_h:.2}",
+             (Young-Laplace {:.4}, circle {:.4}) theta_from_height={theta_h:.2} \
+             theta_from_profile={:.2}±{:.2}",
             case.gravity * case.radius.powi(2) / gd,
             m(6),
             want.height,
             circle.height,
             m(7),
             want.base_width,
-            circle.base_width
+            circle.base_width,
+            m(8),
+            sd(8)
         );
     }
 }

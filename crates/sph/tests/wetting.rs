@@ -15,6 +15,7 @@ use common::each_late_sample;
 use meniscus_analysis::contact_angle::{
     contact_angle, ContactAngle, ContactAngleParams, WallSurface,
 };
+use meniscus_analysis::sessile::{fit_droplet_profile, ProfileFit};
 use sph::cases::{self, WallModel, WettingCase};
 use sph::*;
 
@@ -46,6 +47,18 @@ fn measure(sim: &Simulation, nx: usize, ylo: f64) -> ContactAngle {
     let mut params = ContactAngleParams::new(2u32, 1.0 / nx as f64, WallSurface::Height(ylo));
     params.wall_type = Some(3);
     contact_angle(&xs, &ys, &p.kind[..m], &params).unwrap()
+}
+
+/// The Young–Laplace profile fit (capillary length `ell`) of the droplet (type 2) on the
+/// bottom wall (type 3, surface at `ylo`).
+fn profile_fit(sim: &Simulation, nx: usize, ylo: f64, ell: f64) -> ProfileFit {
+    let p = &sim.particles;
+    let m = p.n_local();
+    let xs: Vec<f64> = p.x[..m].iter().map(|x| x.x).collect();
+    let ys: Vec<f64> = p.x[..m].iter().map(|x| x.y).collect();
+    let mut params = ContactAngleParams::new(2u32, 1.0 / nx as f64, WallSurface::Height(ylo));
+    params.wall_type = Some(3);
+    fit_droplet_profile(&xs, &ys, &p.kind[..m], &params, ell).unwrap()
 }
 
 fn tensions(gd: f64, gw: f64, dw: f64) -> WettingCase {
@@ -398,7 +411,10 @@ fn contact_line_force_integrates_to_young() {
 /// profile's. Tolerance 4 %: the height and width come from the outermost particles ± dx/2,
 /// uncertain by about a quarter spacing (0.006, 4 % of the height at nx = 40), and a drop that
 /// kept its circular shape misses by 11–13 %. Sound speed 25, so that the hydrostatic and
-/// Laplace pressures compress the droplet by under 2 %.
+/// Laplace pressures compress the droplet by under 2 %. The angle of the Young–Laplace profile
+/// fitted to the whole interface (`sessile::fit_droplet_profile`; the circle fit reads 72° on
+/// this drop) must be within the issue's 2° of the input: measured 89.69°; the fit itself is
+/// good to 0.5° at 90° on lattice drops of known angle (its own test).
 #[test]
 fn bond_number_one_drop_has_the_young_laplace_shape() {
     use meniscus_analysis::sessile::sessile_drop_2d;
@@ -417,22 +433,28 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
     };
     let (mut sim, ylo) = cases::wetting(nx, &case);
     let dx = 1.0 / nx as f64;
-    let (mut height, mut width, mut k) = (0.0, 0.0, 0.0);
+    let ell = (1.0 / g).sqrt();
+    let (mut height, mut width, mut theta, mut k) = (0.0, 0.0, 0.0, 0.0);
     each_late_sample(&mut sim, 1.0, 20, |sim| {
         let ca = measure(sim, nx, ylo);
         height += ca.height;
         width += ca.base_width;
+        theta += profile_fit(sim, nx, ylo, ell).theta_deg;
         k += 1.0;
     });
-    let (height, width) = (height / k, width / k);
+    let (height, width, theta) = (height / k, width / k, theta / k);
     let p = &sim.particles;
     let area = p.kind[..p.n_local()].iter().filter(|&&t| t == 2).count() as f64 * dx * dx;
-    let want = sessile_drop_2d(90.0, area, (1.0 / g).sqrt());
+    let want = sessile_drop_2d(90.0, area, ell);
     let circle = sessile_drop_2d(90.0, area, f64::INFINITY);
     println!(
         "Bond 1, 90°: height {height:.4} (Young–Laplace {:.4}, circle {:.4}), base {width:.4} \
-         (Young–Laplace {:.4}, circle {:.4})",
+         (Young–Laplace {:.4}, circle {:.4}), angle of the fitted profile {theta:.2}°",
         want.height, circle.height, want.base_width, circle.base_width
+    );
+    assert!(
+        (theta - 90.0).abs() < 2.0,
+        "profile-fit angle {theta} vs 90"
     );
     assert!(
         (height / want.height - 1.0).abs() < 0.04,
