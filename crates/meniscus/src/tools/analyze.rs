@@ -2,6 +2,7 @@
 //! by frame, with the mean over the last half of the frames.
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSide, WallSurface};
+use meniscus_analysis::sessile::fit_droplet_profile;
 use meniscus_io::DumpReader;
 use std::path::PathBuf;
 
@@ -39,12 +40,28 @@ struct ContactArgs {
     /// The droplet hangs from a wall above it.
     #[arg(long)]
     top: bool,
+    /// Capillary length √(α/(Δρ g)) of a drop under gravity: adds the angle of the 2-D
+    /// Young–Laplace profile fitted to the whole interface (a drop flattened by gravity is
+    /// not a circular cap, so the circle fit reads too low).
+    #[arg(long)]
+    capillary_length: Option<f64>,
 }
 
 pub fn run(a: Args) -> Result<(), String> {
     let What::ContactAngle(c) = a.what;
-    let mut rows: Vec<(u64, f64, f64)> = Vec::new();
-    println!("# step theta_fit_deg theta_cap_deg radius base_width height points");
+    if let Some(l) = c.capillary_length {
+        if !(l > 0.0) {
+            return Err(format!("--capillary-length must be positive, not {l}"));
+        }
+    }
+    // per frame: step, then the angles (circle fit, cap, and the profile fit if asked)
+    let mut rows: Vec<(u64, Vec<f64>)> = Vec::new();
+    let profile_col = if c.capillary_length.is_some() {
+        " theta_profile_deg"
+    } else {
+        ""
+    };
+    println!("# step theta_fit_deg theta_cap_deg radius base_width height points{profile_col}");
     for path in &c.files {
         let name = path.display().to_string();
         for f in DumpReader::open(path).map_err(|e| e.to_string())? {
@@ -68,55 +85,69 @@ pub fn run(a: Args) -> Result<(), String> {
             if c.top {
                 p.side = WallSide::Top;
             }
-            match contact_angle(&x, &y, &types, &p) {
-                Ok(r) => {
-                    println!(
-                        "{} {:.3} {:.3} {:.6} {:.6} {:.6} {}",
-                        f.meta.step,
-                        r.theta_fit_deg,
-                        r.theta_cap_deg,
-                        r.radius,
-                        r.base_width,
-                        r.height,
-                        r.points_used
-                    );
-                    rows.push((f.meta.step, r.theta_fit_deg, r.theta_cap_deg));
+            let r = match contact_angle(&x, &y, &types, &p) {
+                Ok(r) => r,
+                Err(e) => {
+                    println!("# step {}: no angle: {e}", f.meta.step);
+                    continue;
                 }
-                Err(e) => println!("# step {}: no angle: {e}", f.meta.step),
+            };
+            let mut angles = vec![r.theta_fit_deg, r.theta_cap_deg];
+            let mut line = format!(
+                "{} {:.3} {:.3} {:.6} {:.6} {:.6} {}",
+                f.meta.step,
+                r.theta_fit_deg,
+                r.theta_cap_deg,
+                r.radius,
+                r.base_width,
+                r.height,
+                r.points_used
+            );
+            if let Some(l) = c.capillary_length {
+                match fit_droplet_profile(&x, &y, &types, &p, l) {
+                    Ok(fit) => {
+                        line.push_str(&format!(" {:.3}", fit.theta_deg));
+                        angles.push(fit.theta_deg);
+                    }
+                    Err(e) => {
+                        println!("# step {}: no profile fit: {e}", f.meta.step);
+                        continue;
+                    }
+                }
             }
+            println!("{line}");
+            rows.push((f.meta.step, angles));
         }
     }
     if rows.is_empty() {
         return Err("no frame gave an angle".into());
     }
     let half = &rows[rows.len() / 2..];
-    let mean = |k: usize| {
-        half.iter()
-            .map(|r| if k == 0 { r.1 } else { r.2 })
-            .sum::<f64>()
-            / half.len() as f64
-    };
-    let sd = |k: usize, m: f64| {
-        let n = half.len() as f64;
+    let n = half.len() as f64;
+    let mean = |k: usize| half.iter().map(|r| r.1[k]).sum::<f64>() / n;
+    let sd = |k: usize| {
         if n < 2.0 {
             return 0.0;
         }
-        (half
-            .iter()
-            .map(|r| (if k == 0 { r.1 } else { r.2 } - m).powi(2))
-            .sum::<f64>()
-            / (n - 1.0))
-            .sqrt()
+        let m = mean(k);
+        (half.iter().map(|r| (r.1[k] - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
     };
-    let (m0, m1) = (mean(0), mean(1));
-    println!(
+    let mut summary = format!(
         "# mean over the last {} of {} frames: circle fit {:.2}° (sd {:.2}), 2atan(2H/W) {:.2}° (sd {:.2})",
         half.len(),
         rows.len(),
-        m0,
-        sd(0, m0),
-        m1,
-        sd(1, m1)
+        mean(0),
+        sd(0),
+        mean(1),
+        sd(1)
     );
+    if c.capillary_length.is_some() {
+        summary.push_str(&format!(
+            ", Young–Laplace profile {:.2}° (sd {:.2})",
+            mean(2),
+            sd(2)
+        ));
+    }
+    println!("{summary}");
     Ok(())
 }

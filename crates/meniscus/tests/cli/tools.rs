@@ -80,6 +80,88 @@ fn analyze_contact_angle_of_known_droplets() {
     assert!(err.contains("no column 'y'"), "{err}");
 }
 
+/// A drop flattened by gravity (Bond number 1): the lattice sites (dx = 1/121) inside the 2-D
+/// Young–Laplace outline of a 90° drop of area π·0.1875²/2 and capillary length 0.1875, gas
+/// around it, three wall rows below. Law: `--capillary-length` fits that profile and gives
+/// back 90° (to 1°: the fit's own tests hold 0.5° at 90° on such lattices, the rest is the
+/// dump path), while the circle fit, which assumes no gravity, reads 74° (below 80°).
+#[test]
+fn analyze_contact_angle_with_gravity() {
+    let dx = 1.0 / 121.0;
+    let (wall_y, axis, l) = (3.0 * dx, 0.6, 0.1875);
+    let area = 0.5 * std::f64::consts::PI * 0.1875f64.powi(2);
+    let outline = meniscus_analysis::sessile::sessile_outline_2d(90.0, area, l);
+    // for θ ≤ 90° the outline's half-width falls monotonically with height
+    let half_width = |h: f64| {
+        outline
+            .windows(2)
+            .find(|w| w[1][1] <= h && h <= w[0][1])
+            .map(|w| w[0][0] + (h - w[0][1]) / (w[1][1] - w[0][1]) * (w[1][0] - w[0][0]))
+    };
+    let n = 145;
+    let mut rows = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let (x, y) = ((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+            let t = if y < wall_y {
+                3
+            } else if half_width(y - wall_y).is_some_and(|w| (x - axis).abs() < w) {
+                2
+            } else {
+                1
+            };
+            rows.push(format!("{} {t} {x} {y} 0", rows.len() + 1));
+        }
+    }
+    let side = n as f64 * dx;
+    let run = Run::new("analyze_gravity");
+    std::fs::write(
+        run.dir.join("g.dat"),
+        format!(
+            "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp pp pp\n0 {side}\n0 {side}\n-0.001 0.001\nITEM: ATOMS id type x y z\n{}\n",
+            rows.len(),
+            rows.join("\n")
+        ),
+    )
+    .unwrap();
+    let (code, out, err) = meniscus(
+        &run.dir,
+        &[
+            "analyze",
+            "contact-angle",
+            "g.dat",
+            "--capillary-length",
+            "0.1875",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    let line = out.lines().find(|l| !l.starts_with('#')).unwrap();
+    let cols: Vec<f64> = line
+        .split_whitespace()
+        .map(|w| w.parse().unwrap())
+        .collect();
+    assert!(out.contains("theta_profile_deg"), "{out}");
+    assert!(
+        (cols[7] - 90.0).abs() < 1.0,
+        "profile fit {}: {out}",
+        cols[7]
+    );
+    assert!(cols[1] < 80.0, "circle fit {}: {out}", cols[1]);
+    assert!(out.contains("Young–Laplace profile"), "{out}");
+    let (code, _, err) = meniscus(
+        &run.dir,
+        &[
+            "analyze",
+            "contact-angle",
+            "g.dat",
+            "--capillary-length",
+            "0",
+        ],
+    );
+    assert_eq!(code, 1);
+    assert!(err.contains("--capillary-length must be positive"), "{err}");
+}
+
 #[test]
 fn render_gif_picture_and_plot() {
     let run = Run::new("render");
