@@ -7,7 +7,7 @@
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
+//! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
 //! Young's angle; or a cap at ANGLE degrees).
@@ -18,7 +18,7 @@ mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use meniscus_analysis::sessile::fit_droplet_profile;
-use sph::cases::{self, WettingCase};
+use sph::cases::{self, WallModel, WettingCase};
 use sph::*;
 
 fn main() {
@@ -43,11 +43,18 @@ fn main() {
         weightless_gas: num("weightless", 0.0) != 0.0,
         radius: num("r", 0.1875),
         // c=auto: Morris's condition on the Laplace pressure of the equilibrium cap
-        // (δ = `delta`, default 1 %), never below the lecture's 10
+        // (δ = `delta`, default 1 %) and the interface-stress condition at this spacing for the
+        // largest tension, never below the lecture's 10
         c0: match kv.get("c").map(String::as_str) {
             Some("auto") => {
                 let r_eq = cases::cap_of_half_disc_area(num("r", 0.1875), young).0;
-                cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.01), 2).max(10.0)
+                let amax = match wall {
+                    WallModel::Tensions { gd, gw, dw } => gd.max(gw).max(dw),
+                    WallModel::Angle { gd, .. } => gd,
+                };
+                cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.01), 2)
+                    .max(cases::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
+                    .max(10.0)
             }
             _ => num("c", 10.0),
         },

@@ -216,6 +216,19 @@ pub fn laplace_sound_speed(alpha: f64, radius: f64, rho: f64, delta: f64, dim: u
     (alpha * (dim as f64 - 1.0) / (radius * rho * delta)).sqrt()
 }
 
+/// The sound speed below which the interface layers of a stress-based surface tension go
+/// under net tension at spacing `dx`. An interface particle carries a surface stress |c| of
+/// about 0.5 α/dx (h = 3dx; largest |c| 64 at nx = 121, 128 at nx = 241 in the lecture's case)
+/// against the background pressure ρc² of the lecture's EOS (γ = 1, p_b = 0): at nx = 241 with
+/// c = 10 that is 128 against 100, and the interface particles clump (docs/wetting.md §5). This
+/// returns the c that keeps α/(ρc²dx) at the lecture's own nx = 121, c = 10 value, 1.21 (stress
+/// 0.64 of the background pressure), where the lecture's case is known to work:
+/// `c = 10 √(α/(ρ · 121 dx))`, so c ∝ dx^(−1/2) (7.07, 10, 14.14 at nx = 60, 121, 241 for
+/// α = 1). The program warns at set-up where the ratio passes 1 (sph::compression).
+pub fn interface_sound_speed(alpha: f64, dx: f64, rho: f64) -> f64 {
+    10.0 * (alpha / (rho * 121.0 * dx)).sqrt()
+}
+
 /// The lecture's contact-angle geometry (see [`contact_angle`]) with any wall model, the
 /// reference or the corrected stress, and optional gravity. The time step includes every
 /// tension (the reference's script leaves α_dw out). Returns the simulation and the height

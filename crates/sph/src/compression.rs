@@ -69,3 +69,79 @@ pub fn phase_compression(sim: &Simulation) -> Vec<PhaseCompression> {
     }
     out
 }
+
+/// The largest surface stress on a fluid type's particles against the type's background
+/// pressure ([`interface_tension`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InterfaceTension {
+    /// The particle type.
+    pub kind: u32,
+    /// The largest |c| (colour gradient times its tension, the scale of the surface stress Π)
+    /// among its owned particles.
+    pub stress: f64,
+    /// Its pressure at ρ₀, B(1 − p_b) with B = ρ₀c₀²/γ.
+    pub background: f64,
+    /// The type's sound speed c₀.
+    pub c0: f64,
+}
+
+impl InterfaceTension {
+    /// Stress over background pressure.
+    pub fn ratio(&self) -> f64 {
+        self.stress / self.background
+    }
+
+    /// The sound speed that brings the ratio to `target` (the background pressure ∝ c²).
+    pub fn sound_speed_for(&self, target: f64) -> f64 {
+        self.c0 * (self.ratio() / target).sqrt()
+    }
+}
+
+/// Per fluid type whose equation of state has a positive pressure at ρ₀ (a background
+/// pressure, as the lecture's `sph/taitwater/multiphase` with p_b = 0), the largest surface
+/// stress scale |c| of its particles (from the last colour pass) against that pressure.
+///
+/// Why: a stress-based surface tension pulls each interface particle along the interface
+/// with a stress of order |c| ≈ 0.5 α/dx (h = 3dx). Where that exceeds the background
+/// pressure the interface layer is under net tension and its particles clump (the tensile
+/// instability): the lecture's case at nx = 241 with c = 10 (largest |c| 128, ratio 1.28;
+/// u_max 0.8, gas density at the contact line 0.90), where nx = 121 (ratio 0.64) is fine
+/// (docs/wetting.md §5). Types
+/// without a background pressure (p_b = 1, `sph/taitwater`) are left out: the check does not
+/// apply to them.
+pub fn interface_tension(sim: &Simulation) -> Vec<InterfaceTension> {
+    let Some(ff) = sim.forcefield.as_ref() else {
+        return Vec::new();
+    };
+    if !ff.has_colour() {
+        return Vec::new();
+    }
+    let p = &sim.particles;
+    let rigid = ff.rigid_types();
+    let mut out = Vec::new();
+    for kind in 1..=ff.ntypes() as u32 {
+        if rigid.get(kind as usize).copied().unwrap_or(false) {
+            continue;
+        }
+        let Some(eos) = ff.tait_type(kind) else {
+            continue;
+        };
+        let background = eos.rho0 * eos.c0 * eos.c0 / eos.gamma * (1.0 - eos.pb);
+        if !(background > 0.0) {
+            continue;
+        }
+        let stress = (0..p.n_local())
+            .filter(|&i| p.kind[i] == kind)
+            .map(|i| p.colour[i].length())
+            .fold(0.0, f64::max);
+        if stress > 0.0 {
+            out.push(InterfaceTension {
+                kind,
+                stress,
+                background,
+                c0: eos.c0,
+            });
+        }
+    }
+    out
+}

@@ -328,6 +328,7 @@ fn chunk_loop(
             "Setting up run of {n} steps with {natoms} atoms (meniscus, {} threads)",
             rayon::current_num_threads()
         ));
+        tension_warnings(sim, interp);
     }
     thermo_line(st, sim, interp, true)?;
     output(st, sim, dumps, hfixes, interp, true)?;
@@ -414,6 +415,37 @@ fn chunk_loop(
         compression_warnings(sim, interp);
     }
     Ok(())
+}
+
+/// Surface stress over background pressure above which the run warns: the interface layer
+/// is then under net tension. The lecture's case has 0.64 at nx = 121 (fine) and 1.28 at
+/// nx = 241 with the same c = 10 (its interface particles clump; docs/wetting.md §5).
+const TENSION_WARNING: f64 = 1.0;
+
+/// The stress-to-background ratio of the lecture's working case (nx = 121, c = 10), which the
+/// suggested sound speed restores.
+const TENSION_TARGET: f64 = 0.64;
+
+/// A warning at the set-up of a run for each fluid type whose interface particles carry a
+/// surface stress larger than the type's background pressure (sph::compression).
+fn tension_warnings(sim: &Simulation, interp: &mut Interpreter) {
+    for t in sph::compression::interface_tension(sim) {
+        if t.ratio() > TENSION_WARNING {
+            interp.output().message(&format!(
+                "WARNING: the surface stress on interface particles of type {} (|c| up to {}) \
+                 exceeds its background pressure {} ({:.2} times): the interface layer is \
+                 under net tension and its particles will clump (tensile instability). The \
+                 stress grows as 1/dx; c0 = {:.3} instead of {} keeps it at the ratio of the \
+                 lecture's nx = 121 case ({TENSION_TARGET})",
+                t.kind,
+                meniscus_io::fmt_g(t.stress),
+                meniscus_io::fmt_g(t.background),
+                t.ratio(),
+                t.sound_speed_for(TENSION_TARGET),
+                meniscus_io::fmt_g(t.c0),
+            ));
+        }
+    }
 }
 
 /// Mean density deviation of a fluid above which the run warns. Weakly compressible SPH

@@ -445,3 +445,79 @@ fn compressed_droplet_warns_with_the_sound_speed_that_fixes_it() {
         .unwrap_or_else(|| panic!("no suggested sound speed in: {w}"));
     assert!((14.0..22.0).contains(&suggested), "{w}");
 }
+
+/// Runs the lecture's droplet.lmp (case 2) at `nx` for zero steps (t_end = 0: the set-up,
+/// whose colour pass the tension check reads) with sound speed `c`; returns the output.
+fn lecture_setup_only(nx: u32, c: f64) -> String {
+    let run = lecture_scripts(&format!("tension_nx{nx}_c{c}"), |f, text| {
+        if f != "common.lmp" {
+            return text;
+        }
+        let t_end = "variable      t_end equal 0.5\n";
+        assert!(text.contains(t_end), "common.lmp's t_end line changed");
+        text.replace(t_end, "variable      t_end equal 0\n")
+            .replace("equal 10.0\n", &format!("equal {c}\n"))
+    });
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .current_dir(&run.dir)
+        .args([
+            "-in",
+            "droplet.lmp",
+            "-var",
+            "icase",
+            "2",
+            "-var",
+            "dname",
+            "out",
+        ])
+        .args([
+            "-var",
+            "nx",
+            &nx.to_string(),
+            "-var",
+            "image",
+            "none",
+            "-log",
+            "none",
+        ])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(
+        o.status.success(),
+        "{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    out
+}
+
+/// The tensile check at set-up. Law: the surface stress of an interface particle scales as
+/// α/dx (the colour gradient's jump over one kernel), the background pressure as ρc²; the
+/// interface is under net tension where the first exceeds the second. The lecture's case at
+/// nx = 121, c = 10 sits at 0.64 (no warning); at nx = 241 twice that, 1.28, so both fluids
+/// (types 1 and 2) must be warned about, with the c that restores 0.64, 10·√2 ≈ 14.1 (band
+/// 13–15.5 for the interface's particle-scale position on the lattice); with c = 15 at
+/// nx = 241 the ratio is 0.57 and nothing is printed.
+#[test]
+fn interface_under_net_tension_warns_at_setup() {
+    let ok = lecture_setup_only(121, 10.0);
+    assert!(!ok.contains("WARNING: the surface stress"), "{ok}");
+    let fine = lecture_setup_only(241, 10.0);
+    let warnings: Vec<&str> = fine
+        .lines()
+        .filter(|l| l.starts_with("WARNING: the surface stress"))
+        .collect();
+    assert_eq!(warnings.len(), 2, "{fine}");
+    for (w, kind) in warnings.iter().zip(["type 1 ", "type 2 "]) {
+        assert!(w.contains(kind), "{w}");
+        let c: f64 = w
+            .split("c0 = ")
+            .nth(1)
+            .and_then(|s| s.split_whitespace().next())
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| panic!("no suggested sound speed in: {w}"));
+        assert!((13.0..15.5).contains(&c), "{w}");
+    }
+    let stiff = lecture_setup_only(241, 15.0);
+    assert!(!stiff.contains("WARNING: the surface stress"), "{stiff}");
+}
