@@ -127,7 +127,7 @@ pub fn interface_tension(sim: &Simulation) -> Vec<InterfaceTension> {
             continue;
         };
         let background = eos.rho0 * eos.c0 * eos.c0 / eos.gamma * (1.0 - eos.pb);
-        if !(background > 0.0) {
+        if background.is_nan() || background <= 0.0 {
             continue;
         }
         let stress = (0..p.n_local())
