@@ -31,7 +31,7 @@ fn main() {
         let n = sim.particles.n_local();
         let tm = sim.timings;
         println!(
-            "nx {nx} N {n} threads {threads} skin {skin}h: {:.3e} particle-steps/s, {:.1} list neighbours, {} rebuilds | nb {:.2} halo {:.2} rho {:.2} col {:.2} prep {:.2} force {:.2} int {:.2} s",
+            "nx {nx} N {n} threads {threads} skin {skin}h: {:.3e} particle-steps/s, {:.1} list neighbours, {} rebuilds | nb {:.3} halo {:.3} rho {:.3} col {:.3} prep {:.3} force {:.3} int {:.3} s",
             n as f64 * steps as f64 / wall,
             sim.neighbor_list().mean_neighbors(),
             sim.rebuilds - r0,

@@ -28,6 +28,7 @@ pub mod simulation;
 pub mod surface_stress;
 pub mod timestep;
 pub mod wall_geometry;
+pub mod warm;
 
 pub use domain::{Boundary, Domain};
 pub use error::{Result, SphError};

@@ -999,7 +999,9 @@ impl Simulation {
         if c == Control::Stop {
             return Ok(0);
         }
+        let warm = crate::warm::WarmPool::new();
         for k in 0..n {
+            warm.arm();
             self.step(hooks)?;
             let t = Instant::now();
             let c = hooks.end_of_step(self)?;
