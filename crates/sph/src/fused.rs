@@ -232,7 +232,7 @@ impl<T> Shared<T> {
 /// band), whatever the thread count and the timing: the results do not depend on either.
 /// Without the barrier between the phases, no thread waits for the slowest even band.
 fn run_bands(nb: usize, band: &(impl Fn(usize) + Sync)) {
-    use std::sync::atomic::{AtomicU8, Ordering};
+    use std::sync::atomic::{AtomicU8, AtomicUsize, Ordering};
     // odd band b waits for 1 or 2 even neighbours
     let pending: Vec<AtomicU8> = (0..nb)
         .map(|b| {
@@ -244,17 +244,29 @@ fn run_bands(nb: usize, band: &(impl Fn(usize) + Sync)) {
         })
         .collect();
     let pending = &pending;
+    let done = &AtomicUsize::new(0);
     rayon::scope(|sc| {
         for b in (0..nb).step_by(2) {
             sc.spawn(move |_| {
                 band(b);
+                let mut ran = 1;
                 for o in [b.wrapping_sub(1), b + 1] {
                     // AcqRel: the odd band sees both even bands' writes
                     if o < nb && pending[o].fetch_sub(1, Ordering::AcqRel) == 1 {
                         band(o);
+                        ran += 1;
                     }
                 }
+                done.fetch_add(ran, Ordering::Release);
             });
+        }
+        // The scope's own wait would put this thread to sleep while the other threads run
+        // the last bands, and waking it costs about 50 µs on this project's VM (see
+        // `crate::warm`): take the bands left, then poll until every band is done.
+        while done.load(Ordering::Acquire) < nb {
+            if rayon::yield_now() != Some(rayon::Yield::Executed) {
+                std::hint::spin_loop();
+            }
         }
     });
 }
