@@ -30,8 +30,15 @@ fn main() {
         let wall = t.elapsed().as_secs_f64();
         let n = sim.particles.n_local();
         let tm = sim.timings;
+        // a fingerprint of the final state, to check that a change keeps the results' bits
+        let check = (0..n).fold(0u64, |h, i| {
+            let (x, v) = (sim.particles.x[i], sim.particles.v[i]);
+            [x.x, x.y, x.z, v.x, v.y, v.z, sim.particles.rho[i]]
+                .iter()
+                .fold(h, |h, c| (h ^ c.to_bits()).wrapping_mul(0x100000001b3))
+        });
         println!(
-            "nx {nx} N {n} threads {threads} skin {skin}h: {:.3e} particle-steps/s, {:.1} list neighbours, {} rebuilds | nb {:.3} halo {:.3} rho {:.3} col {:.3} prep {:.3} force {:.3} int {:.3} s",
+            "nx {nx} N {n} threads {threads} skin {skin}h: {:.3e} particle-steps/s, {:.1} list neighbours, {} rebuilds | nb {:.3} halo {:.3} rho {:.3} col {:.3} prep {:.3} force {:.3} int {:.3} s | state {check:016x}",
             n as f64 * steps as f64 / wall,
             sim.neighbor_list().mean_neighbors(),
             sim.rebuilds - r0,
