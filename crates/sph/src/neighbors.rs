@@ -123,6 +123,40 @@ impl CellGrid {
         self.dims
     }
 
+    /// The cells around `x` (as [`CellGrid::visit`] visits them) as runs of indices into
+    /// [`CellGrid::items`]: the cells cx−1..=cx+1 of one row are consecutive in the linear
+    /// index, so each row of the stencil is one run (3 runs in 2-D, 9 in 3-D). Returns the
+    /// runs and their number.
+    #[inline]
+    pub fn runs(&self, x: DVec3, dim: usize) -> ([(usize, usize); 9], usize) {
+        let c = self.coords(x);
+        let d = self.dims;
+        let zr = if dim == 3 {
+            c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
+        } else {
+            0..=0
+        };
+        let (x0, x1) = (c[0].saturating_sub(1), (c[0] + 1).min(d[0] - 1));
+        let mut out = [(0, 0); 9];
+        let mut m = 0;
+        for cz in zr {
+            for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
+                let row = d[0] * (cy + d[1] * cz);
+                out[m] = (
+                    self.start[row + x0] as usize,
+                    self.start[row + x1 + 1] as usize,
+                );
+                m += 1;
+            }
+        }
+        (out, m)
+    }
+
+    /// The binned particles, cell after cell (indices into the points given to the build).
+    pub fn items(&self) -> &[u32] {
+        &self.items
+    }
+
     /// Calls `f` with every item of the cells around `x` (its own and the adjacent ones, in
     /// cell order): every item closer than the cell edge, and some farther ones.
     pub fn visit(&self, x: DVec3, dim: usize, mut f: impl FnMut(u32)) {
@@ -219,22 +253,37 @@ impl NeighborList {
         let r2 = range * range;
         let dim = domain.dim;
         let x = &p.x;
-        // visits the candidates of particle i within range, in cell order
-        let each = |i: usize, f: &mut dyn FnMut(u32)| {
-            let xi = x[i];
-            grid.visit(xi, dim, |j| {
-                if j as usize != i && (x[j as usize] - xi).length_squared() < r2 {
-                    f(j);
-                }
+        let items = grid.items();
+        // The positions in the grid's order, one array per axis: the distance tests of a run
+        // of cells then read consecutive memory, without an index per candidate, and the
+        // count vectorises. r² = dx² + dy² + dz² in this order, as `length_squared`.
+        let mut sx = vec![0.0; items.len()];
+        let mut sy = vec![0.0; items.len()];
+        let mut sz = vec![0.0; items.len()];
+        sx.par_iter_mut()
+            .zip(sy.par_iter_mut())
+            .zip(sz.par_iter_mut())
+            .zip(items.par_iter())
+            .for_each(|(((a, b), c), &j)| {
+                let q = x[j as usize];
+                (*a, *b, *c) = (q.x, q.y, q.z);
             });
-        };
+        let (sx, sy, sz) = (&sx[..], &sy[..sx.len()], &sz[..sx.len()]);
         self.offsets[1..]
             .par_iter_mut()
             .enumerate()
             .for_each(|(i, o)| {
+                let xi = x[i];
+                let (runs, m) = grid.runs(xi, dim);
                 let mut k = 0u32;
-                each(i, &mut |_| k += 1);
-                *o = k;
+                for &(a, b) in &runs[..m] {
+                    for q in a..b {
+                        let (dx, dy, dz) = (sx[q] - xi.x, sy[q] - xi.y, sz[q] - xi.z);
+                        k += u32::from(dx * dx + dy * dy + dz * dz < r2);
+                    }
+                }
+                // i itself, at distance 0 in its own cell, is no neighbour
+                *o = k.saturating_sub(1);
             });
         for i in 0..n {
             self.offsets[i + 1] += self.offsets[i];
@@ -242,15 +291,28 @@ impl NeighborList {
         let total = self.offsets[n] as usize;
         self.neighbors.clear();
         self.neighbors.resize(total, 0);
-        // fill: split the list into the rows of CHUNK particles and fill them in parallel
+        // fill: split the list into the rows of CHUNK particles and fill them in parallel;
+        // the candidates within range go to a buffer without a branch (the index advances by
+        // the test's bit), in cell order, which is deterministic whatever the thread count
         let rows = row_blocks(&self.offsets, CHUNK, &mut self.neighbors);
         rows.into_par_iter().for_each(|(s, out)| {
+            let mut buf: Vec<u32> = Vec::new();
             let mut k = 0;
-            for i in s..(s + CHUNK).min(n) {
-                each(i, &mut |j| {
-                    out[k] = j;
-                    k += 1;
-                });
+            for (i, &xi) in x.iter().enumerate().take((s + CHUNK).min(n)).skip(s) {
+                let (runs, m) = grid.runs(xi, dim);
+                let len: usize = runs[..m].iter().map(|&(a, b)| b - a).sum();
+                buf.resize(len.max(buf.len()), 0);
+                let mut w = 0;
+                for &(a, b) in &runs[..m] {
+                    for q in a..b {
+                        let j = items[q];
+                        let (dx, dy, dz) = (sx[q] - xi.x, sy[q] - xi.y, sz[q] - xi.z);
+                        buf[w] = j;
+                        w += usize::from((dx * dx + dy * dy + dz * dz < r2) & (j as usize != i));
+                    }
+                }
+                out[k..k + w].copy_from_slice(&buf[..w]);
+                k += w;
             }
         });
     }
