@@ -277,8 +277,8 @@ impl NeighborList {
                 let (runs, m) = grid.runs(xi, dim);
                 let mut k = 0u32;
                 for &(a, b) in &runs[..m] {
-                    for q in a..b {
-                        let (dx, dy, dz) = (sx[q] - xi.x, sy[q] - xi.y, sz[q] - xi.z);
+                    for ((&xj, &yj), &zj) in sx[a..b].iter().zip(&sy[a..b]).zip(&sz[a..b]) {
+                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
                         k += u32::from(dx * dx + dy * dy + dz * dz < r2);
                     }
                 }
@@ -304,9 +304,13 @@ impl NeighborList {
                 buf.resize(len.max(buf.len()), 0);
                 let mut w = 0;
                 for &(a, b) in &runs[..m] {
-                    for q in a..b {
-                        let j = items[q];
-                        let (dx, dy, dz) = (sx[q] - xi.x, sy[q] - xi.y, sz[q] - xi.z);
+                    let run = items[a..b]
+                        .iter()
+                        .zip(&sx[a..b])
+                        .zip(&sy[a..b])
+                        .zip(&sz[a..b]);
+                    for (((&j, &xj), &yj), &zj) in run {
+                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
                         buf[w] = j;
                         w += usize::from((dx * dx + dy * dy + dz * dz < r2) & (j as usize != i));
                     }
