@@ -710,6 +710,22 @@ pub fn mark_stressed(s: &mut FusedScratch) {
         .for_each(|(m, t)| *m = t.0.iter().any(|&c| c != 0.0));
 }
 
+/// What pass C reads of every particle (owned and ghost), each slice cut to the same
+/// length, so that one bounds check on a neighbour index covers every load.
+struct ForceInputs<'a> {
+    x: &'a [DVec3],
+    vest: &'a [DVec3],
+    rho: &'a [f64],
+    mass: &'a [f64],
+    e: &'a [f64],
+    cv: &'a [f64],
+    kind: &'a [u32],
+    vol: &'a [f64],
+    press: &'a [f64],
+    stress: &'a [Sym3],
+    stressed: &'a [bool],
+}
+
 /// Pass C: forces (and de for conduction) of owned particles from the compact rows, each
 /// pair evaluated once (in its forward row) and added to i and, with the opposite sign
 /// (the pair forces are antisymmetric), to j. Needs [`mark_stressed`] after the last change
@@ -722,7 +738,7 @@ pub fn forces(
     s: &mut FusedScratch,
 ) {
     let n = p.n_local();
-    let (x, vest, rho, mass, e, cv, kind) = (&p.x, &p.vest, &p.rho, &p.mass, &p.e, &p.cv, &p.kind);
+    let m = p.x.len();
     let has_heat = table.iter().any(|t| t.heat.is_some());
     let FusedScratch {
         count,
@@ -735,7 +751,28 @@ pub fn forces(
         stressed,
         ..
     } = s;
-    let (vol, press, stress, stressed) = (&*vol, &*press, &*stress, &*stressed);
+    // without surface terms no stress was computed: zero stresses, none marked
+    if stress.len() < m {
+        stress.resize(m, Sym3::default());
+    }
+    if stressed.len() < m {
+        stressed.resize(m, false);
+    }
+    let inp = ForceInputs {
+        x: &p.x[..m],
+        vest: &p.vest[..m],
+        rho: &p.rho[..m],
+        mass: &p.mass[..m],
+        e: &p.e[..m],
+        cv: &p.cv[..m],
+        kind: &p.kind[..m],
+        vol: &vol[..m],
+        press: &press[..m],
+        stress: &stress[..m],
+        stressed: &stressed[..m],
+    };
+    let inp = &inp;
+    let (count, hoff, bands) = (&*count, &*hoff, &*bands);
     let offsets = &nl.offsets;
     let nb = bands.len() - 1;
     let (rows_s, f_s) = (Shared::new(&mut nl.neighbors), Shared::new(&mut f[..]));
@@ -764,70 +801,124 @@ pub fn forces(
             dew.fill(0.0);
             drho.fill(0.0);
         }
-        let (row_base, f_base) = (offsets[lo] as usize, hoff[lo] as usize);
-        for i in lo..mid {
-            let ti = kind[i];
-            let row = &table[ti as usize * nt1..(ti as usize + 1) * nt1];
-            let r0 = offsets[i] as usize - row_base;
-            let f0 = hoff[i] as usize - f_base;
-            let (xi, vi, rho_i, p_i) = (x[i], vest[i], rho[i], press[i]);
-            let vol_i2 = vol[i] * vol[i];
-            let st_i = stressed.get(i).copied().unwrap_or(false);
-            let pi_i = if st_i { stress[i] } else { Sym3::default() };
-            let t_i = if has_heat { e[i] / cv[i] } else { 0.0 };
-            let mut fi = DVec3::ZERO;
-            let mut dei = 0.0;
-            for k in 0..count[i] as usize {
-                let j = rows[r0 + k] as usize;
-                let tj = kind[j];
-                let pe = &row[tj as usize];
-                let fk = frows[f0 + k];
-                let d = xi - x[j];
-                let vol_j2 = vol[j] * vol[j];
-                let owned = j < n;
-                let mut c = DVec3::ZERO;
-                if let Some(eta) = pe.eta {
-                    // (V_i² + V_j²)[−p̃ F r_ij + η F ṽ_ij], p̃ = (ρ_j p_i + ρ_i p_j)/(ρ_i + ρ_j)
-                    let rho_j = rho[j];
-                    let p_tilde = (rho_j * p_i + rho_i * press[j]) / (rho_i + rho_j);
-                    c = ((vol_i2 + vol_j2) * fk) * (eta * (vi - vest[j]) - p_tilde * d);
-                }
-                if pe.surface {
-                    // (V_i² Π_i + V_j² Π_j)·∇_i W_ij, ∇_i W_ij = F r_ij; Π is zero for
-                    // most particles
-                    let st_j = stressed[j];
-                    if st_i || st_j {
-                        let mut t = DVec3::ZERO;
-                        if st_i {
-                            t += vol_i2 * pi_i.mul(d);
-                        }
-                        if st_j {
-                            t += vol_j2 * stress[j].mul(d);
-                        }
-                        c += fk * t;
+        let band = BandRows {
+            lo,
+            mid,
+            n,
+            offsets,
+            hoff,
+            count,
+            rows,
+            frows,
+        };
+        // the loop without the conduction branches when no pair conducts (no other
+        // difference: the same operations in the same order)
+        if has_heat {
+            force_band::<true>(table, nt1, inp, &band, fw, dew);
+        } else {
+            force_band::<false>(table, nt1, inp, &band, fw, dew);
+        }
+    });
+}
+
+/// The rows of one band of pass C: owned particles `lo..mid`, their compact rows and F.
+struct BandRows<'a> {
+    lo: usize,
+    mid: usize,
+    n: usize,
+    offsets: &'a [u32],
+    hoff: &'a [u32],
+    count: &'a [u32],
+    rows: &'a [u32],
+    frows: &'a [f64],
+}
+
+/// Pass C over one band, writing the window `fw`, `dew` that starts at particle `lo`.
+#[inline(always)]
+fn force_band<const HEAT: bool>(
+    table: &[FusedPair],
+    nt1: usize,
+    c: &ForceInputs,
+    band: &BandRows,
+    fw: &mut [DVec3],
+    dew: &mut [f64],
+) {
+    let BandRows {
+        lo,
+        mid,
+        n,
+        offsets,
+        hoff,
+        count,
+        rows,
+        frows,
+    } = *band;
+    let (row_base, f_base) = (offsets[lo] as usize, hoff[lo] as usize);
+    for i in lo..mid {
+        let ti = c.kind[i];
+        let row = &table[ti as usize * nt1..(ti as usize + 1) * nt1];
+        let r0 = offsets[i] as usize - row_base;
+        let f0 = hoff[i] as usize - f_base;
+        let cnt = count[i] as usize;
+        let (jrow, frow) = (&rows[r0..r0 + cnt], &frows[f0..f0 + cnt]);
+        let (xi, vi, rho_i, p_i) = (c.x[i], c.vest[i], c.rho[i], c.press[i]);
+        let vol_i2 = c.vol[i] * c.vol[i];
+        let st_i = c.stressed[i];
+        let pi_i = if st_i { c.stress[i] } else { Sym3::default() };
+        let t_i = if HEAT { c.e[i] / c.cv[i] } else { 0.0 };
+        let mut fi = DVec3::ZERO;
+        let mut dei = 0.0;
+        for (&j, &fk) in jrow.iter().zip(frow) {
+            let j = j as usize;
+            let tj = c.kind[j];
+            let pe = &row[tj as usize];
+            let d = xi - c.x[j];
+            let vol_j2 = c.vol[j] * c.vol[j];
+            let owned = j < n;
+            let mut f = DVec3::ZERO;
+            if let Some(eta) = pe.eta {
+                // (V_i² + V_j²)[−p̃ F r_ij + η F ṽ_ij], p̃ = (ρ_j p_i + ρ_i p_j)/(ρ_i + ρ_j)
+                let rho_j = c.rho[j];
+                let p_tilde = (rho_j * p_i + rho_i * c.press[j]) / (rho_i + rho_j);
+                f = ((vol_i2 + vol_j2) * fk) * (eta * (vi - c.vest[j]) - p_tilde * d);
+            }
+            if pe.surface {
+                // (V_i² Π_i + V_j² Π_j)·∇_i W_ij, ∇_i W_ij = F r_ij; Π is zero for
+                // most particles
+                let st_j = c.stressed[j];
+                if st_i || st_j {
+                    let mut t = DVec3::ZERO;
+                    if st_i {
+                        t += vol_i2 * pi_i.mul(d);
                     }
+                    if st_j {
+                        t += vol_j2 * c.stress[j].mul(d);
+                    }
+                    f += fk * t;
                 }
-                fi += c;
-                if owned {
-                    fw[j - lo] -= c;
-                }
+            }
+            fi += f;
+            if owned {
+                fw[j - lo] -= f;
+            }
+            if HEAT {
                 if let Some((kc, clamp)) = pe.heat {
                     // not antisymmetric (clamp, m_j): both sides evaluated
-                    let t_j = e[j] / cv[j];
+                    let t_j = c.e[j] / c.cv[j];
                     dei += crate::physics::heat::conduction_multiphase(
-                        mass[j], rho_i, rho[j], kc, t_i, t_j, ti, tj, clamp, fk,
+                        c.mass[j], rho_i, c.rho[j], kc, t_i, t_j, ti, tj, clamp, fk,
                     );
                     if owned {
                         dew[j - lo] += crate::physics::heat::conduction_multiphase(
-                            mass[i], rho[j], rho_i, kc, t_j, t_i, tj, ti, clamp, fk,
+                            c.mass[i], c.rho[j], rho_i, kc, t_j, t_i, tj, ti, clamp, fk,
                         );
                     }
                 }
             }
-            fw[i - lo] += fi;
-            dew[i - lo] += dei;
         }
-    });
+        fw[i - lo] += fi;
+        dew[i - lo] += dei;
+    }
 }
 
 #[cfg(test)]
