@@ -853,6 +853,22 @@ fn force_band<const HEAT: bool>(
         rows,
         frows,
     } = *band;
+    // every slice re-cut to one local length, so that the compiler sees that one test of a
+    // neighbour index covers all its loads
+    let m = c.x.len();
+    let c = &ForceInputs {
+        x: &c.x[..m],
+        vest: &c.vest[..m],
+        rho: &c.rho[..m],
+        mass: &c.mass[..m],
+        e: &c.e[..m],
+        cv: &c.cv[..m],
+        kind: &c.kind[..m],
+        vol: &c.vol[..m],
+        press: &c.press[..m],
+        stress: &c.stress[..m],
+        stressed: &c.stressed[..m],
+    };
     let (row_base, f_base) = (offsets[lo] as usize, hoff[lo] as usize);
     for i in lo..mid {
         let ti = c.kind[i];
