@@ -25,6 +25,18 @@ pub struct WallScratch {
     pub force: Vec<DVec3>,
     /// V = m/ρ of every particle (general passes only; the fused path has its own).
     pub vol: Vec<f64>,
+    /// Fused path: the owned particles that may have a stress, a wall force or a colour
+    /// vector (another type among their list candidates, or a like-pair tension), for the
+    /// list generation `active_gen`; the others get zeros, written once per generation.
+    active: Vec<u32>,
+    active_gen: u64,
+    /// The list generation whose stresses and wall forces of inactive particles are zero,
+    /// and the same for the colour vectors (they are not computed every step).
+    zeroed_gen: u64,
+    colour_zeroed_gen: u64,
+    /// Stress, wall force and colour vector of each active particle, before they are put in
+    /// place.
+    out: Vec<(Sym3, DVec3, DVec3)>,
 }
 
 /// Read-only inputs of the per-particle function.
@@ -318,42 +330,53 @@ pub fn fused(
     let mut stress = std::mem::take(&mut s.stress);
     stress.resize(p.n_total(), Sym3::default());
     ws.force.resize(n, DVec3::ZERO);
-    let mixed = &s.mixed;
+    // Particles inside one phase (no other type within h + skin, so no wall either) without
+    // a like-pair tension have no stress, no wall force and colour vector 0. Which they are
+    // changes only with the list, so the pass visits only the others (about 1,900 of 16,129
+    // at nx = 121, in a few runs of the particle order: as a list of their own they are
+    // shared evenly between the threads) and the zeros are written once per list.
+    let gen = nl.generation;
+    if ws.active_gen != gen {
+        ws.active.clear();
+        ws.active.extend((0..n as u32).filter(|&i| {
+            let ti = p.kind[i as usize] as usize;
+            s.mixed[i as usize] || table[ti * nt1 + ti].alpha != 0.0
+        }));
+        ws.active_gen = gen;
+    }
+    if ws.zeroed_gen != gen {
+        stress[..n]
+            .par_iter_mut()
+            .for_each(|o| *o = Sym3::default());
+        ws.force.par_iter_mut().for_each(|f| *f = DVec3::ZERO);
+        ws.zeroed_gen = gen;
+    }
+    if colour && ws.colour_zeroed_gen != gen {
+        p.colour[..n].par_iter_mut().for_each(|c| *c = DVec3::ZERO);
+        ws.colour_zeroed_gen = gen;
+    }
     let s_ro = &*s;
-    let body = |rp: &mut crate::fused::RowPairs, i: usize| {
-        let ti = p.kind[i] as usize;
-        if !mixed[i] && table[ti * nt1 + ti].alpha == 0.0 {
-            // inside one phase (no other type within h + skin, so no wall either) without a
-            // like-pair tension: no stress, no wall force, colour vector 0
-            return (Sym3::default(), DVec3::ZERO, DVec3::ZERO);
+    ws.active
+        .par_iter()
+        .map_init(crate::fused::RowPairs::default, |rp, &i| {
+            let i = i as usize;
+            rp.fill(nt1, nl, s_ro, i);
+            let pairs = &rp.pairs;
+            particle(
+                &ctx,
+                i,
+                |a, b| table[a * nt1 + b].alpha,
+                |a, b| 1.0 / table[a * nt1 + b].inv_h,
+                || pairs.iter().copied(),
+            )
+        })
+        .collect_into_vec(&mut ws.out);
+    for (&i, &(st, wf, c)) in ws.active.iter().zip(&ws.out) {
+        let i = i as usize;
+        (stress[i], ws.force[i]) = (st, wf);
+        if colour {
+            p.colour[i] = c;
         }
-        rp.fill(nt1, nl, s_ro, i);
-        let pairs = &rp.pairs;
-        particle(
-            &ctx,
-            i,
-            |a, b| table[a * nt1 + b].alpha,
-            |a, b| 1.0 / table[a * nt1 + b].inv_h,
-            || pairs.iter().copied(),
-        )
-    };
-    if colour {
-        stress[..n]
-            .par_iter_mut()
-            .zip(ws.force[..n].par_iter_mut())
-            .zip(p.colour[..n].par_iter_mut())
-            .enumerate()
-            .for_each_init(Default::default, |rp, (i, ((o, wf), c))| {
-                (*o, *wf, *c) = body(rp, i)
-            });
-    } else {
-        stress[..n]
-            .par_iter_mut()
-            .zip(ws.force[..n].par_iter_mut())
-            .enumerate()
-            .for_each_init(Default::default, |rp, (i, (o, wf))| {
-                (*o, *wf, _) = body(rp, i)
-            });
     }
     to_ghosts(&mut stress, n, src);
     s.stress = stress;
