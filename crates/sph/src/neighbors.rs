@@ -123,28 +123,57 @@ impl CellGrid {
         self.dims
     }
 
-    /// The cells around `x` (as [`CellGrid::visit`] visits them) as runs of indices into
-    /// [`CellGrid::items`]: the cells cx−1..=cx+1 of one row are consecutive in the linear
-    /// index, so each row of the stencil is one run (3 runs in 2-D, 9 in 3-D). Returns the
-    /// runs and their number.
+    /// The cells around `x` (as [`CellGrid::visit`] visits them) that may hold points closer
+    /// than `range`, as runs of indices into [`CellGrid::items`]: the cells cx−1..=cx+1 of
+    /// one row are consecutive in the linear index, so each row of the stencil is one run (at
+    /// most 3 runs in 2-D, 9 in 3-D). A row, or the end cell of a row, whose nearest point
+    /// lies `range` or farther from `x` is left out: every point in it would fail the test
+    /// r² < range² (a cell of edge ≥ range reaches a corner of the stencil only from the
+    /// corner of its own cell, so about a quarter of the 3-D stencil's cells go). The
+    /// distances to the cell faces are shrunk by 1e-9 range, so that rounding never leaves
+    /// out a cell with a point within range. Returns the runs and their number.
     #[inline]
-    pub fn runs(&self, x: DVec3, dim: usize) -> ([(usize, usize); 9], usize) {
+    pub fn runs(&self, x: DVec3, dim: usize, range: f64) -> ([(usize, usize); 9], usize) {
         let c = self.coords(x);
         let d = self.dims;
+        let r2 = range * range;
+        let eps = 1e-9 * range;
+        // squared distance from x to the slab of cells k = c − 1, c, c + 1 along axis a
+        let gap2 = |a: usize, k: usize| -> f64 {
+            if k == c[a] {
+                return 0.0;
+            }
+            let size = 1.0 / self.inv_size[a];
+            let g = if k < c[a] {
+                x[a] - (self.origin[a] + c[a] as f64 * size)
+            } else {
+                self.origin[a] + (c[a] + 1) as f64 * size - x[a]
+            };
+            let g = (g - eps).max(0.0);
+            g * g
+        };
         let zr = if dim == 3 {
             c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
         } else {
             0..=0
         };
         let (x0, x1) = (c[0].saturating_sub(1), (c[0] + 1).min(d[0] - 1));
+        let (gl, gr) = (gap2(0, x0), gap2(0, x1));
         let mut out = [(0, 0); 9];
         let mut m = 0;
         for cz in zr {
+            let gz = gap2(2, cz);
             for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
+                let gyz = gap2(1, cy) + gz;
+                if gyz >= r2 {
+                    continue;
+                }
+                let a = if gl + gyz >= r2 { c[0] } else { x0 };
+                let b = if gr + gyz >= r2 { c[0] } else { x1 };
                 let row = d[0] * (cy + d[1] * cz);
                 out[m] = (
-                    self.start[row + x0] as usize,
-                    self.start[row + x1 + 1] as usize,
+                    self.start[row + a] as usize,
+                    self.start[row + b + 1] as usize,
                 );
                 m += 1;
             }
@@ -274,7 +303,7 @@ impl NeighborList {
             .enumerate()
             .for_each(|(i, o)| {
                 let xi = x[i];
-                let (runs, m) = grid.runs(xi, dim);
+                let (runs, m) = grid.runs(xi, dim, range);
                 let mut k = 0u32;
                 for &(a, b) in &runs[..m] {
                     for ((&xj, &yj), &zj) in sx[a..b].iter().zip(&sy[a..b]).zip(&sz[a..b]) {
@@ -299,7 +328,7 @@ impl NeighborList {
             let mut buf: Vec<u32> = Vec::new();
             let mut k = 0;
             for (i, &xi) in x.iter().enumerate().take((s + CHUNK).min(n)).skip(s) {
-                let (runs, m) = grid.runs(xi, dim);
+                let (runs, m) = grid.runs(xi, dim, range);
                 let len: usize = runs[..m].iter().map(|&(a, b)| b - a).sum();
                 buf.resize(len.max(buf.len()), 0);
                 let mut w = 0;
