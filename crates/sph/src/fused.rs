@@ -83,6 +83,9 @@ pub struct FusedScratch {
     pub stress: Vec<Sym3>,
     /// Whether each particle's stress is non-zero (most are zero: away from interfaces).
     stressed: Vec<bool>,
+    /// The list generation since which `stressed` is false outside the active particles
+    /// ([`mark_stressed_sparse`]).
+    stressed_gen: u64,
     /// Whether an owned particle has a particle of another type among its list candidates
     /// (within the list range, h + skin: `layout`); the others have no other type within h
     /// and are inside one phase.
@@ -695,6 +698,29 @@ pub fn colour(
             col[i - lo] += acc;
         }
     });
+}
+
+/// [`mark_stressed`] when only the owned particles `active` can have a non-zero stress (the
+/// others' stresses are zero since list generation `gen`), and ghost `n + k` has the stress
+/// of `src[k]`: marks those and leaves the other marks false, without reading every stress.
+pub fn mark_stressed_sparse(s: &mut FusedScratch, n: usize, active: &[u32], src: &[u32], gen: u64) {
+    let FusedScratch {
+        stress,
+        stressed,
+        stressed_gen,
+        ..
+    } = s;
+    if stressed.len() != stress.len() || *stressed_gen != gen {
+        stressed.clear();
+        stressed.resize(stress.len(), false);
+        *stressed_gen = gen;
+    }
+    for &i in active {
+        stressed[i as usize] = stress[i as usize].0.iter().any(|&c| c != 0.0);
+    }
+    for (k, &j) in src.iter().enumerate() {
+        stressed[n + k] = stressed[j as usize];
+    }
 }
 
 /// Marks the particles whose surface stress is non-zero (after the stresses reached the

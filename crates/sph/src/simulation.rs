@@ -474,11 +474,12 @@ impl Simulation {
                 );
                 self.halo.forward(&mut self.particles, Field::Colour);
             }
+            let mut marked = false;
             if ff.has_surface() {
                 if !per_interface {
                     fused::stresses(self.domain.dim, &self.particles, &mut self.fscratch);
                 }
-                crate::surface_stress::fused(
+                marked = crate::surface_stress::fused(
                     ff,
                     table,
                     &mut self.particles,
@@ -492,7 +493,9 @@ impl Simulation {
                     self.halo.forward(&mut self.particles, Field::Colour);
                 }
             }
-            fused::mark_stressed(&mut self.fscratch);
+            if !marked {
+                fused::mark_stressed(&mut self.fscratch);
+            }
             let t2 = Instant::now();
             fused::forces(
                 table,

@@ -297,7 +297,9 @@ pub fn fused_replaces_colour_pass(ff: &ForceField) -> bool {
 /// Fused passes: the per-interface stress of every owned particle (copied to the ghosts),
 /// the contact-line force, and with `colour` the α-weighted colour vector of the owned
 /// particles (what the colour pass gives, summed per phase). For the forms that are not
-/// per-interface, overwrites the stress of `fused::stresses` as [`general`] does.
+/// per-interface, overwrites the stress of `fused::stresses` as [`general`] does. Returns
+/// whether it marked the stressed particles for pass C itself (`fused::mark_stressed` is
+/// then not needed).
 #[allow(clippy::too_many_arguments)]
 pub fn fused(
     ff: &ForceField,
@@ -308,10 +310,10 @@ pub fn fused(
     ws: &mut WallScratch,
     src: &[u32],
     colour: bool,
-) {
+) -> bool {
     let dim = ff.dim();
     if !needs_per_interface(ff, p, &mut s.stress) {
-        return;
+        return false;
     }
     let form = ff.stress_form();
     let n = p.n_local();
@@ -380,6 +382,8 @@ pub fn fused(
     }
     to_ghosts(&mut stress, n, src);
     s.stress = stress;
+    crate::fused::mark_stressed_sparse(s, n, &ws.active, src, gen);
+    true
 }
 
 /// Adds the contact-line force of the rigid-wall model (computed with the stress) to f.
