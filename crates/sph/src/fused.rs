@@ -266,9 +266,17 @@ fn run_bands(nb: usize, band: &(impl Fn(usize) + Sync)) {
         // The scope's own wait would put this thread to sleep while the other threads run
         // the last bands, and waking it costs about 50 µs on this project's VM (see
         // `crate::warm`): take the bands left, then poll until every band is done.
+        let mut idle = 0u32;
         while done.load(Ordering::Acquire) < nb {
             if rayon::yield_now() != Some(rayon::Yield::Executed) {
-                std::hint::spin_loop();
+                idle += 1;
+                if idle.is_multiple_of(64) {
+                    // on a machine with more runnable threads than cores, the thread running
+                    // the last band may be waiting for this core
+                    std::thread::yield_now();
+                } else {
+                    std::hint::spin_loop();
+                }
             }
         }
     });
