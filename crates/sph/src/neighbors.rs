@@ -123,6 +123,69 @@ impl CellGrid {
         self.dims
     }
 
+    /// The cells around `x` (as [`CellGrid::visit`] visits them) that may hold points closer
+    /// than `range`, as runs of indices into [`CellGrid::items`]: the cells cx−1..=cx+1 of
+    /// one row are consecutive in the linear index, so each row of the stencil is one run (at
+    /// most 3 runs in 2-D, 9 in 3-D). A row, or the end cell of a row, whose nearest point
+    /// lies `range` or farther from `x` is left out: every point in it would fail the test
+    /// r² < range² (a cell of edge ≥ range reaches a corner of the stencil only from the
+    /// corner of its own cell, so about a quarter of the 3-D stencil's cells go). The
+    /// distances to the cell faces are shrunk by 1e-9 range, so that rounding never leaves
+    /// out a cell with a point within range. Returns the runs and their number.
+    #[inline]
+    pub fn runs(&self, x: DVec3, dim: usize, range: f64) -> ([(usize, usize); 9], usize) {
+        let c = self.coords(x);
+        let d = self.dims;
+        let r2 = range * range;
+        let eps = 1e-9 * range;
+        // squared distance from x to the slab of cells k = c − 1, c, c + 1 along axis a
+        let gap2 = |a: usize, k: usize| -> f64 {
+            if k == c[a] {
+                return 0.0;
+            }
+            let size = 1.0 / self.inv_size[a];
+            let g = if k < c[a] {
+                x[a] - (self.origin[a] + c[a] as f64 * size)
+            } else {
+                self.origin[a] + (c[a] + 1) as f64 * size - x[a]
+            };
+            let g = (g - eps).max(0.0);
+            g * g
+        };
+        let zr = if dim == 3 {
+            c[2].saturating_sub(1)..=(c[2] + 1).min(d[2] - 1)
+        } else {
+            0..=0
+        };
+        let (x0, x1) = (c[0].saturating_sub(1), (c[0] + 1).min(d[0] - 1));
+        let (gl, gr) = (gap2(0, x0), gap2(0, x1));
+        let mut out = [(0, 0); 9];
+        let mut m = 0;
+        for cz in zr {
+            let gz = gap2(2, cz);
+            for cy in c[1].saturating_sub(1)..=(c[1] + 1).min(d[1] - 1) {
+                let gyz = gap2(1, cy) + gz;
+                if gyz >= r2 {
+                    continue;
+                }
+                let a = if gl + gyz >= r2 { c[0] } else { x0 };
+                let b = if gr + gyz >= r2 { c[0] } else { x1 };
+                let row = d[0] * (cy + d[1] * cz);
+                out[m] = (
+                    self.start[row + a] as usize,
+                    self.start[row + b + 1] as usize,
+                );
+                m += 1;
+            }
+        }
+        (out, m)
+    }
+
+    /// The binned particles, cell after cell (indices into the points given to the build).
+    pub fn items(&self) -> &[u32] {
+        &self.items
+    }
+
     /// Calls `f` with every item of the cells around `x` (its own and the adjacent ones, in
     /// cell order): every item closer than the cell edge, and some farther ones.
     pub fn visit(&self, x: DVec3, dim: usize, mut f: impl FnMut(u32)) {
@@ -219,22 +282,37 @@ impl NeighborList {
         let r2 = range * range;
         let dim = domain.dim;
         let x = &p.x;
-        // visits the candidates of particle i within range, in cell order
-        let each = |i: usize, f: &mut dyn FnMut(u32)| {
-            let xi = x[i];
-            grid.visit(xi, dim, |j| {
-                if j as usize != i && (x[j as usize] - xi).length_squared() < r2 {
-                    f(j);
-                }
+        let items = grid.items();
+        // The positions in the grid's order, one array per axis: the distance tests of a run
+        // of cells then read consecutive memory, without an index per candidate, and the
+        // count vectorises. r² = dx² + dy² + dz² in this order, as `length_squared`.
+        let mut sx = vec![0.0; items.len()];
+        let mut sy = vec![0.0; items.len()];
+        let mut sz = vec![0.0; items.len()];
+        sx.par_iter_mut()
+            .zip(sy.par_iter_mut())
+            .zip(sz.par_iter_mut())
+            .zip(items.par_iter())
+            .for_each(|(((a, b), c), &j)| {
+                let q = x[j as usize];
+                (*a, *b, *c) = (q.x, q.y, q.z);
             });
-        };
+        let (sx, sy, sz) = (&sx[..], &sy[..sx.len()], &sz[..sx.len()]);
         self.offsets[1..]
             .par_iter_mut()
             .enumerate()
             .for_each(|(i, o)| {
+                let xi = x[i];
+                let (runs, m) = grid.runs(xi, dim, range);
                 let mut k = 0u32;
-                each(i, &mut |_| k += 1);
-                *o = k;
+                for &(a, b) in &runs[..m] {
+                    for ((&xj, &yj), &zj) in sx[a..b].iter().zip(&sy[a..b]).zip(&sz[a..b]) {
+                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
+                        k += u32::from(dx * dx + dy * dy + dz * dz < r2);
+                    }
+                }
+                // i itself, at distance 0 in its own cell, is no neighbour
+                *o = k.saturating_sub(1);
             });
         for i in 0..n {
             self.offsets[i + 1] += self.offsets[i];
@@ -242,15 +320,32 @@ impl NeighborList {
         let total = self.offsets[n] as usize;
         self.neighbors.clear();
         self.neighbors.resize(total, 0);
-        // fill: split the list into the rows of CHUNK particles and fill them in parallel
+        // fill: split the list into the rows of CHUNK particles and fill them in parallel;
+        // the candidates within range go to a buffer without a branch (the index advances by
+        // the test's bit), in cell order, which is deterministic whatever the thread count
         let rows = row_blocks(&self.offsets, CHUNK, &mut self.neighbors);
         rows.into_par_iter().for_each(|(s, out)| {
+            let mut buf: Vec<u32> = Vec::new();
             let mut k = 0;
-            for i in s..(s + CHUNK).min(n) {
-                each(i, &mut |j| {
-                    out[k] = j;
-                    k += 1;
-                });
+            for (i, &xi) in x.iter().enumerate().take((s + CHUNK).min(n)).skip(s) {
+                let (runs, m) = grid.runs(xi, dim, range);
+                let len: usize = runs[..m].iter().map(|&(a, b)| b - a).sum();
+                buf.resize(len.max(buf.len()), 0);
+                let mut w = 0;
+                for &(a, b) in &runs[..m] {
+                    let run = items[a..b]
+                        .iter()
+                        .zip(&sx[a..b])
+                        .zip(&sy[a..b])
+                        .zip(&sz[a..b]);
+                    for (((&j, &xj), &yj), &zj) in run {
+                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
+                        buf[w] = j;
+                        w += usize::from((dx * dx + dy * dy + dz * dz < r2) & (j as usize != i));
+                    }
+                }
+                out[k..k + w].copy_from_slice(&buf[..w]);
+                k += w;
             }
         });
     }
