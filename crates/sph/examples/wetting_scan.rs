@@ -7,7 +7,10 @@
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
+//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `pb=0` (background pressure of the
+//! EOS), `wallcorr=1` (the stress of the
+//! wall-corrected colour gradient next to rigid walls, `StressForm::wall_corrected_stress`),
+//! `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
 //! Young's angle; or a cap at ANGLE degrees).
@@ -59,6 +62,8 @@ fn main() {
         rigid_walls,
         hold_wall_density: false,
         wall_geometry: rigid_walls,
+        wall_corrected_stress: false,
+        wall_reaction: 0,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -74,6 +79,35 @@ fn main() {
     };
     if let Some(f) = f {
         sim.forcefield.as_mut().unwrap().set_stress_form(f);
+    }
+    if kv.has("pb") {
+        // background pressure p_b of the Tait EOS p = B[(ρ/ρ₀)^γ − p_b] (the case has 0):
+        // p_b < 0 raises the pressure level without changing the sound speed
+        let ff = sim.forcefield.as_mut().unwrap();
+        let h = 3.0 / nx as f64;
+        for i in 1..=3 {
+            for j in i..=3 {
+                let c = Coeff::TaitWaterMultiphase {
+                    rho0: 1.0,
+                    c0: case.c0,
+                    eta: 0.05,
+                    gamma: 1.0,
+                    h,
+                    pb: num("pb", 0.0),
+                };
+                ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, c)
+                    .unwrap();
+            }
+        }
+    }
+    if kv.has("wallcorr") {
+        // the stress of the wall-corrected gradient next to rigid walls (docs/wetting.md §6.1)
+        let ff = sim.forcefield.as_mut().unwrap();
+        ff.set_stress_form(StressForm {
+            wall_corrected_stress: num("wallcorr", 0.0) != 0.0,
+            wall_reaction: num("react", 0.0) as u8,
+            ..ff.stress_form()
+        });
     }
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;

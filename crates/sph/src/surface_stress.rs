@@ -104,18 +104,14 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         .enumerate()
         .fold(DVec3::ZERO, |acc, (b, &gb)| acc + alpha(ti, b) * gb);
     // Π_i = Σ_b α_ab |g_b| (I − n_b n_b), rigid walls left out
-    let stress = interface_stress(
-        g,
-        |b| {
-            if walls && c.rigid[b] {
-                0.0
-            } else {
-                alpha(ti, b)
-            }
-        },
-        c.dim,
-        c.form.full_isotropic,
-    );
+    let wall_free = |b: usize| {
+        if walls && c.rigid[b] {
+            0.0
+        } else {
+            alpha(ti, b)
+        }
+    };
+    let stress = interface_stress(g, wall_free, c.dim, c.form.full_isotropic);
     if !walls {
         return (stress, DVec3::ZERO, colour);
     }
@@ -126,21 +122,19 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     else {
         return (stress, DVec3::ZERO, colour);
     };
-    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
-    // so the divergence next to the wall sees a full kernel), but a rigid wall pushes only
-    // along its normal: the tangential part of that reaction is dropped.
-    let mut mirror = DVec3::ZERO;
     // the wall normal, the distance from the wall surface and the wall spacing, from the
     // wall particles' geometry (else the nearest particle along the unit colour gradient)
     let mut frame = WallFrame::new(g[w].normalize(), c.form.wall_geometry);
     // L = Σ_{j fluid} (V_j²/V_i)(−F) r_ij⊗r_ij (= I for a full kernel; Bonet & Lok 1999)
     let mut l = glam::DMat3::ZERO;
+    // s = Σ_{j wall} (V_i² + V_j²) F_ij r_ij: the wall pairs' reaction below is Π_i·s
+    let mut s = DVec3::ZERO;
     for (j, f) in pairs() {
         let d = xi - c.x[j];
         let vj = c.vol[j];
         let tj = c.kind[j] as usize;
         if c.rigid[tj] {
-            mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
+            s += ((vol_i * vol_i + vj * vj) * f) * d;
             if tj == w {
                 frame.add(d, vj, f, c.wall[j], c.dim);
             }
@@ -149,8 +143,31 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
             l += glam::DMat3::from_cols(k * d.x * d, k * d.y * d, k * d.z * d);
         }
     }
+    if c.dim == 2 {
+        l.z_axis = DVec3::Z;
+    }
+    let l_inv = (l.determinant() > 1e-6).then(|| l.inverse());
+    // optionally the stress of the corrected gradients L⁻¹g_b (StressForm::wall_corrected_stress):
+    // the raw gradient shrinks within h of the wall, and with it the discrete tension
+    let stress = match l_inv {
+        Some(li) if c.form.wall_corrected_stress => {
+            let mut gc = [DVec3::ZERO; MAX_TYPES];
+            for (b, &gb) in g.iter().enumerate() {
+                gc[b] = li * gb;
+            }
+            interface_stress(&gc[..c.nt1], wall_free, c.dim, c.form.full_isotropic)
+        }
+        _ => stress,
+    };
+    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
+    // so the divergence next to the wall sees a full kernel): Σ_{j wall} (V_i²+V_j²)F Π_i·r_ij
+    // = Π_i·s, but a rigid wall pushes only along its normal: the tangential part is dropped.
     let (nw, dist, spacing) = frame.finish();
-    let mirror = nw * nw.dot(mirror);
+    let mirror = match c.form.wall_reaction {
+        1 => DVec3::ZERO,
+        2 => stress.mul(s),
+        _ => nw * nw.dot(stress.mul(s)),
+    };
     // (2) The contact-line force: the jump of the wall tensions across the contact line,
     // spread over the fluid interfaces' layer within h of the wall:
     // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(D/2), χ = (1 − d/D)₊, ∫χ dd = D/2,
@@ -163,13 +180,9 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     if chi == 0.0 || depth <= 0.0 {
         return (stress, mirror, colour);
     }
-    if c.dim == 2 {
-        l.z_axis = DVec3::Z;
-    }
-    if l.determinant() <= 1e-6 {
+    let Some(l_inv) = l_inv else {
         return (stress, mirror, colour);
-    }
-    let l_inv = l.inverse();
+    };
     let alpha_aw = alpha(ti, w);
     let mut f = DVec3::ZERO;
     for (b, &gb) in g.iter().enumerate() {
