@@ -144,9 +144,16 @@ fn build(s: &Setup) -> Simulation {
 }
 
 /// The forces on the owned particles of `sim`'s state under the physics with `alpha`, `eta`.
-fn forces(sim: &Simulation, s: &Setup, alpha: f64, eta: f64) -> Vec<DVec3> {
+fn forces(sim: &Simulation, s: &Setup, alpha: f64, eta: f64, react: u8) -> Vec<DVec3> {
     // a fresh set-up of the same particles (same ids), given the current state
     let mut probe = build_with(s, alpha, eta);
+    if react != 0 {
+        let ff = probe.forcefield.as_mut().unwrap();
+        ff.set_stress_form(StressForm {
+            wall_reaction: react,
+            ..ff.stress_form()
+        });
+    }
     let p = &sim.particles;
     let mut index = std::collections::HashMap::new();
     for i in 0..p.n_local() {
@@ -196,6 +203,10 @@ fn main() {
     // steps between power evaluations of the work integrals (second half of the run)
     let every = num("every", 10.0) as u64;
     let mut sim = build(&s);
+    if kv.has("profile") && s.wall.is_some() {
+        tension_profile(&sim, s.nx);
+        return;
+    }
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples).max(1);
     let dx = 1.0 / s.nx as f64;
@@ -225,8 +236,9 @@ fn main() {
     };
     println!("     t    u_max  where      u_rms        K   | work since T/2: W_st (near)  W_visc (near)  W_p (near)");
     let mut late: Vec<[f64; 3]> = Vec::new();
-    // work of surface tension, viscosity, pressure: [all, near]
-    let mut work = [[0.0f64; 2]; 3];
+    // work of surface tension, viscosity, pressure, and of the surface force's wall reaction and
+    // contact-line force: [all, near]
+    let mut work = [[0.0f64; 2]; 5];
     let mut k_half = f64::NAN;
     let t0 = std::time::Instant::now();
     let fluid = |p: &Particles, i: usize| s.wall.is_none() || p.kind[i] != 3;
@@ -249,14 +261,17 @@ fn main() {
             if k_half.is_nan() {
                 k_half = kin;
             } else {
-                let all = forces(&sim, &s, s.alpha, s.ph.eta);
-                let no_st = forces(&sim, &s, 0.0, s.ph.eta);
-                let no_visc = forces(&sim, &s, s.alpha, 0.0);
+                let all = forces(&sim, &s, s.alpha, s.ph.eta, 0);
+                let no_st = forces(&sim, &s, 0.0, s.ph.eta, 0);
+                let no_visc = forces(&sim, &s, s.alpha, 0.0, 0);
+                let no_mirror = forces(&sim, &s, s.alpha, s.ph.eta, 1);
+                let no_cl = forces(&sim, &s, s.alpha, s.ph.eta, 4);
                 let dt = k as f64 * sim.dt;
                 for i in (0..n).filter(|&i| fluid(p, i)) {
                     let (st, visc) = (all[i] - no_st[i], all[i] - no_visc[i]);
                     let pr = no_st[i] + no_visc[i] - all[i];
-                    for (w, f) in work.iter_mut().zip([st, visc, pr]) {
+                    let (mirror, cl) = (all[i] - no_mirror[i], all[i] - no_cl[i]);
+                    for (w, f) in work.iter_mut().zip([st, visc, pr, mirror, cl]) {
                         let pw = f.dot(p.v[i]) * dt;
                         w[0] += pw;
                         if near(p.x[i]) {
@@ -302,7 +317,8 @@ fn main() {
     println!(
         "RESULT {} nx={} c={} pb={} form={} u_max={:.4} (peak {peak:.4}) u_rms={:.4} K={:.3e} \
          Ca={:.2e} | over the second half: dK={:+.3e} W_st={:+.3e} ({:+.3e} near) \
-         W_visc={:+.3e} ({:+.3e} near) W_p={:+.3e} ({:+.3e} near) wall_s={:.0}",
+         W_visc={:+.3e} ({:+.3e} near) W_p={:+.3e} ({:+.3e} near) of W_st: wall reaction \
+         {:+.3e}, contact-line force {:+.3e} wall_s={:.0}",
         if s.wall.is_some() { "wall" } else { "free" },
         s.nx,
         s.ph.c0,
@@ -319,6 +335,82 @@ fn main() {
         work[1][1],
         work[2][0],
         work[2][1],
+        work[3][0],
+        work[4][0],
         t0.elapsed().as_secs_f64()
     );
+}
+
+/// The discrete tension profile of the initial state along the wall (`profile=1`, wall case):
+/// per particle row above the wall, `T = Σ_row dx·|g_ib|` over the fluid particles (each side
+/// of the interface holds half of ∫|∇C| = 1, so T = 1 where the kernel is full), from the raw
+/// Hu–Adams gradient and from the wall-corrected `L⁻¹g`, and the mean tilt of the normal.
+fn tension_profile(sim: &Simulation, nx: usize) {
+    let dx = 1.0 / nx as f64;
+    let h = 3.0 * dx;
+    let ylo = 3.0 * dx;
+    let p = &sim.particles;
+    let n = p.n_local();
+    // (no ghosts before set-up: the droplet is far from the periodic faces, and the wall
+    // rows below y = 3dx hold every wall neighbour of the rows above the wall)
+    let nl = sph::neighbors::NeighborList::build(&sim.domain, p, h, 0.0);
+    let k = Kernel::Quintic.in_dim(2);
+    let rows = 12;
+    let mut t = vec![[0.0f64; 6]; rows];
+    for i in 0..n {
+        let ti = p.kind[i];
+        if ti == 3 {
+            continue;
+        }
+        let row = ((p.x[i].y - ylo) / dx).floor() as usize;
+        if row >= rows {
+            continue;
+        }
+        let mut g = DVec3::ZERO;
+        let mut l = glam::DMat3::ZERO;
+        // Shepard sum over the fluid: S = V_i W(0) + Σ_{j fluid} V_j W_ij (1 for a full kernel)
+        let mut shep = dx * dx * k.w(0.0, h);
+        for &j in nl.of(i) {
+            let j = j as usize;
+            let d = p.x[i] - p.x[j];
+            let r = d.length();
+            if r >= h || j == i {
+                continue;
+            }
+            let f = -k.f(r, h) * dx * dx;
+            let tj = p.kind[j];
+            if tj != 3 {
+                shep += dx * dx * k.w(r, h);
+                l += glam::DMat3::from_cols(f * d.x * d, f * d.y * d, f * d.z * d);
+                if tj != ti {
+                    g += f * d;
+                }
+            }
+        }
+        l.z_axis = DVec3::Z;
+        let gc = l.inverse() * g;
+        t[row][0] += dx * g.length();
+        t[row][1] += dx * gc.length();
+        t[row][2] += dx * g.length() / shep;
+        let tilt = |v: DVec3| {
+            if v.length() > 0.0 {
+                dx * v.length() * (v.y / v.length()).asin().to_degrees().abs()
+            } else {
+                0.0
+            }
+        };
+        t[row][3] += tilt(g);
+        t[row][4] += tilt(gc);
+    }
+    println!("row  T(raw g)  T(L⁻¹g)  T(g/S)  |tilt| of n, raw and L⁻¹g (°, |g|-weighted)");
+    for (r, v) in t.iter().enumerate() {
+        println!(
+            "{r:3} {:8.4} {:8.4} {:8.4} {:8.2} {:8.2}",
+            v[0],
+            v[1],
+            v[2],
+            v[3] / v[0],
+            v[4] / v[1]
+        );
+    }
 }

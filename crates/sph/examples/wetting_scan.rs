@@ -64,6 +64,7 @@ fn main() {
         wall_geometry: rigid_walls,
         wall_corrected_stress: false,
         wall_reaction: 0,
+        wall_reflected_colour: false,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -100,12 +101,13 @@ fn main() {
             }
         }
     }
-    if kv.has("wallcorr") {
+    if kv.has("wallcorr") || kv.has("reflect") || kv.has("react") {
         // the stress of the wall-corrected gradient next to rigid walls (docs/wetting.md §6.1)
         let ff = sim.forcefield.as_mut().unwrap();
         ff.set_stress_form(StressForm {
             wall_corrected_stress: num("wallcorr", 0.0) != 0.0,
             wall_reaction: num("react", 0.0) as u8,
+            wall_reflected_colour: num("reflect", 0.0) != 0.0,
             ..ff.stress_form()
         });
     }

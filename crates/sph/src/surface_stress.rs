@@ -39,6 +39,8 @@ struct Ctx<'a> {
     form: StressForm,
     dim: usize,
     nt1: usize,
+    /// The colour kernel (quintic), for the mirror images of `StressForm::wall_reflected_colour`.
+    kernel: crate::kernel::KernelFn,
 }
 
 /// Stress, wall force and α-weighted colour vector `c_i = Σ_b α_ab g_ib` of owned particle
@@ -163,7 +165,45 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     // so the divergence next to the wall sees a full kernel): Σ_{j wall} (V_i²+V_j²)F Π_i·r_ij
     // = Π_i·s, but a rigid wall pushes only along its normal: the tangential part is dropped.
     let (nw, dist, spacing) = frame.finish();
-    let mirror = match c.form.wall_reaction {
+    let stress = if c.form.wall_reflected_colour {
+        // the colour gradients with the mirror images of the fluid neighbours (and of i)
+        // across the wall surface, taken as the plane at distance d along n_w: an image of
+        // j at distance d_j = d + (x_j − x_i)·n_w sits at x_j − 2 d_j n_w, and adds
+        // (V_j²/V_i)(−F(|r|)) r, r = x_i − x_j', to the gradient of j's phase
+        let mut gr = [DVec3::ZERO; MAX_TYPES];
+        gr[..c.nt1].copy_from_slice(g);
+        let mut image = |j: usize, tj: usize, hj: f64| {
+            let dj = dist + (c.x[j] - xi).dot(nw);
+            let r = 2.0 * dj * nw + (xi - c.x[j]);
+            let len = r.length();
+            if dj > 0.0 && len < hj {
+                let vj = c.vol[j];
+                gr[tj] += (-vj * vj * inv_vol_i * c.kernel.f(len, hj)) * r;
+            }
+        };
+        image(i, ti, h(ti, ti));
+        for (j, _) in pairs() {
+            let tj = c.kind[j] as usize;
+            if !c.rigid[tj] {
+                image(j, tj, h(ti, tj));
+            }
+        }
+        // EXPERIMENT: 8 magnitude reflected, direction raw; 16 direction reflected, magnitude raw
+        if c.form.wall_reaction & 24 != 0 {
+            for b in 0..c.nt1 {
+                let (raw, refl) = (g[b], gr[b]);
+                gr[b] = if c.form.wall_reaction & 8 != 0 {
+                    raw.normalize_or_zero() * refl.length()
+                } else {
+                    refl.normalize_or_zero() * raw.length()
+                };
+            }
+        }
+        interface_stress(&gr[..c.nt1], wall_free, c.dim, c.form.full_isotropic)
+    } else {
+        stress
+    };
+    let mirror = match c.form.wall_reaction & 3 {
         1 => DVec3::ZERO,
         2 => stress.mul(s),
         _ => nw * nw.dot(stress.mul(s)),
@@ -177,7 +217,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     // lattice the kink of χ falls between two rows, so the rows' midpoint sum of χ is D/2
     let depth = h(ti, w) - spacing;
     let chi = (1.0 - dist.max(0.0) / depth).max(0.0);
-    if chi == 0.0 || depth <= 0.0 {
+    if chi == 0.0 || depth <= 0.0 || c.form.wall_reaction & 4 != 0 {
         return (stress, mirror, colour);
     }
     let Some(l_inv) = l_inv else {
@@ -255,6 +295,7 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
         form,
         dim,
         nt1: ff.ntypes() + 1,
+        kernel,
     };
     let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
 
@@ -326,6 +367,7 @@ pub fn fused(
         form,
         dim,
         nt1,
+        kernel: Kernel::Quintic.in_dim(dim),
     };
     // the stress is written while the rows (in the same scratch) are read
     let mut stress = std::mem::take(&mut s.stress);

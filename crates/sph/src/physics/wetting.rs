@@ -108,6 +108,12 @@ pub struct StressForm {
     pub wall_corrected_stress: bool,
     /// EXPERIMENT: 0 normal reaction (default), 1 none, 2 full (tangential kept).
     pub wall_reaction: u8,
+    /// With `rigid_walls`: the fluid interfaces' stress of a particle within h of a wall is
+    /// built from colour gradients that include the fluid neighbours' mirror images across the
+    /// wall surface (true), which fill the part of the kernel the wall cuts off with the
+    /// reflected colour field, or from the fluid neighbours alone (false). The contact-line
+    /// force keeps the gradients of the fluid alone.
+    pub wall_reflected_colour: bool,
 }
 
 impl StressForm {
@@ -120,6 +126,7 @@ impl StressForm {
         wall_geometry: false,
         wall_corrected_stress: false,
         wall_reaction: 0,
+        wall_reflected_colour: false,
     };
     /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
@@ -130,6 +137,7 @@ impl StressForm {
         wall_geometry: true,
         wall_corrected_stress: false,
         wall_reaction: 0,
+        wall_reflected_colour: false,
     };
 }
 
