@@ -1,7 +1,11 @@
-//! Spurious currents of a free static droplet (no wall), with an energy budget.
+//! Spurious currents of a static droplet, free or on a wall, with an energy budget.
 //!
 //! `cargo run --release -p sph --example spurious -- [key=value ...]` with `nx=60 t=1 r=0.25
-//! alpha=1 eta=0.05 c=10 gamma=1 pb=0 samples=20 form=corr|ref budget=1`.
+//! alpha=1 eta=0.05 c=10 gamma=1 pb=0 samples=20 form=corr|ref budget=1 every=10`; `wall=θ`
+//! puts a cap of angle θ (the angle as input, the cap's area that of the half-disc r = 0.1875)
+//! on the lecture's wall (`sph::cases::wetting`) instead of the free droplet (`r`, `alpha`
+//! then unused; `pb` and `gamma` still apply), and `profile=1` prints, for that wall case's
+//! initial lattice, the discrete tension Σ dx|g| per particle row above the wall and exits.
 //!
 //! A 2-D periodic box of side 1 on a square lattice (dx = 1/nx), a disc of phase 2 of radius r
 //! in phase 1, equal ρ = 1, c, η; h = 3dx; `fix meso`; the time step of the viscous,
@@ -14,7 +18,9 @@
 //! found by evaluating the forces of the same particle state three times (the full force
 //! field, with α = 0 and with η = 0: the forces are linear in α and η), in a copy of the state
 //! set up afresh (so ṽ = v there). A steady circulation in a viscous system needs a steady
-//! power source: the window means of the three powers say which force feeds it.
+//! power source: the work of each force over the second half of the run (powers evaluated
+//! every `every` steps) says which force feeds it, and where ("near": within 2h of the free
+//! interface, or within 3h of the wall surface). docs/wetting.md §6.1 has the numbers.
 
 use sph::cases::{multiphase_stack, Phase};
 use sph::lattice::{Lattice, LatticeStyle};
@@ -144,16 +150,9 @@ fn build(s: &Setup) -> Simulation {
 }
 
 /// The forces on the owned particles of `sim`'s state under the physics with `alpha`, `eta`.
-fn forces(sim: &Simulation, s: &Setup, alpha: f64, eta: f64, react: u8) -> Vec<DVec3> {
+fn forces(sim: &Simulation, s: &Setup, alpha: f64, eta: f64) -> Vec<DVec3> {
     // a fresh set-up of the same particles (same ids), given the current state
     let mut probe = build_with(s, alpha, eta);
-    if react != 0 {
-        let ff = probe.forcefield.as_mut().unwrap();
-        ff.set_stress_form(StressForm {
-            wall_reaction: react,
-            ..ff.stress_form()
-        });
-    }
     let p = &sim.particles;
     let mut index = std::collections::HashMap::new();
     for i in 0..p.n_local() {
@@ -236,9 +235,8 @@ fn main() {
     };
     println!("     t    u_max  where      u_rms        K   | work since T/2: W_st (near)  W_visc (near)  W_p (near)");
     let mut late: Vec<[f64; 3]> = Vec::new();
-    // work of surface tension, viscosity, pressure, and of the surface force's wall reaction and
-    // contact-line force: [all, near]
-    let mut work = [[0.0f64; 2]; 5];
+    // work of surface tension, viscosity, pressure: [all, near]
+    let mut work = [[0.0f64; 2]; 3];
     let mut k_half = f64::NAN;
     let t0 = std::time::Instant::now();
     let fluid = |p: &Particles, i: usize| s.wall.is_none() || p.kind[i] != 3;
@@ -261,17 +259,14 @@ fn main() {
             if k_half.is_nan() {
                 k_half = kin;
             } else {
-                let all = forces(&sim, &s, s.alpha, s.ph.eta, 0);
-                let no_st = forces(&sim, &s, 0.0, s.ph.eta, 0);
-                let no_visc = forces(&sim, &s, s.alpha, 0.0, 0);
-                let no_mirror = forces(&sim, &s, s.alpha, s.ph.eta, 1);
-                let no_cl = forces(&sim, &s, s.alpha, s.ph.eta, 4);
+                let all = forces(&sim, &s, s.alpha, s.ph.eta);
+                let no_st = forces(&sim, &s, 0.0, s.ph.eta);
+                let no_visc = forces(&sim, &s, s.alpha, 0.0);
                 let dt = k as f64 * sim.dt;
                 for i in (0..n).filter(|&i| fluid(p, i)) {
                     let (st, visc) = (all[i] - no_st[i], all[i] - no_visc[i]);
                     let pr = no_st[i] + no_visc[i] - all[i];
-                    let (mirror, cl) = (all[i] - no_mirror[i], all[i] - no_cl[i]);
-                    for (w, f) in work.iter_mut().zip([st, visc, pr, mirror, cl]) {
+                    for (w, f) in work.iter_mut().zip([st, visc, pr]) {
                         let pw = f.dot(p.v[i]) * dt;
                         w[0] += pw;
                         if near(p.x[i]) {
@@ -317,8 +312,7 @@ fn main() {
     println!(
         "RESULT {} nx={} c={} pb={} form={} u_max={:.4} (peak {peak:.4}) u_rms={:.4} K={:.3e} \
          Ca={:.2e} | over the second half: dK={:+.3e} W_st={:+.3e} ({:+.3e} near) \
-         W_visc={:+.3e} ({:+.3e} near) W_p={:+.3e} ({:+.3e} near) of W_st: wall reaction \
-         {:+.3e}, contact-line force {:+.3e} wall_s={:.0}",
+         W_visc={:+.3e} ({:+.3e} near) W_p={:+.3e} ({:+.3e} near) wall_s={:.0}",
         if s.wall.is_some() { "wall" } else { "free" },
         s.nx,
         s.ph.c0,
@@ -335,8 +329,6 @@ fn main() {
         work[1][1],
         work[2][0],
         work[2][1],
-        work[3][0],
-        work[4][0],
         t0.elapsed().as_secs_f64()
     );
 }

@@ -7,10 +7,9 @@
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `pb=0` (background pressure of the
-//! EOS), `wallcorr=1` (the stress of the
-//! wall-corrected colour gradient next to rigid walls, `StressForm::wall_corrected_stress`),
-//! `dtalpha=A` (capillary time-step limit
+//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
+//! `WettingCase::background_pressure`; auto: `cases::stable_background_pressure` of the run's
+//! time step; default the lecture's p_b = 0, p = ρc²), `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
 //! Young's angle; or a cap at ANGLE degrees).
@@ -54,6 +53,23 @@ fn main() {
             _ => num("c", 10.0),
         },
         start_angle,
+        background_pressure: None,
+    };
+    let case = match kv.get("pbg").map(String::as_str) {
+        None => case,
+        // the largest level the time step allows (a first build gives the step)
+        Some("auto") => WettingCase {
+            background_pressure: Some(cases::stable_background_pressure(
+                1.0 / nx as f64,
+                cases::wetting(nx, &case).0.dt,
+                1.0,
+            )),
+            ..case
+        },
+        Some(_) => WettingCase {
+            background_pressure: Some(num("pbg", 0.0)),
+            ..case
+        },
     };
     let (mut sim, ylo) = cases::wetting(nx, &case);
     let custom = |per_interface, full_isotropic, rigid_walls| StressForm {
@@ -62,9 +78,6 @@ fn main() {
         rigid_walls,
         hold_wall_density: false,
         wall_geometry: rigid_walls,
-        wall_corrected_stress: false,
-        wall_reaction: 0,
-        wall_reflected_colour: false,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -81,36 +94,6 @@ fn main() {
     if let Some(f) = f {
         sim.forcefield.as_mut().unwrap().set_stress_form(f);
     }
-    if kv.has("pb") {
-        // background pressure p_b of the Tait EOS p = B[(ρ/ρ₀)^γ − p_b] (the case has 0):
-        // p_b < 0 raises the pressure level without changing the sound speed
-        let ff = sim.forcefield.as_mut().unwrap();
-        let h = 3.0 / nx as f64;
-        for i in 1..=3 {
-            for j in i..=3 {
-                let c = Coeff::TaitWaterMultiphase {
-                    rho0: 1.0,
-                    c0: case.c0,
-                    eta: 0.05,
-                    gamma: 1.0,
-                    h,
-                    pb: num("pb", 0.0),
-                };
-                ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, c)
-                    .unwrap();
-            }
-        }
-    }
-    if kv.has("wallcorr") || kv.has("reflect") || kv.has("react") {
-        // the stress of the wall-corrected gradient next to rigid walls (docs/wetting.md §6.1)
-        let ff = sim.forcefield.as_mut().unwrap();
-        ff.set_stress_form(StressForm {
-            wall_corrected_stress: num("wallcorr", 0.0) != 0.0,
-            wall_reaction: num("react", 0.0) as u8,
-            wall_reflected_colour: num("reflect", 0.0) != 0.0,
-            ..ff.stress_form()
-        });
-    }
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
     if let Some(a) = kv.get("dtalpha") {
@@ -126,8 +109,12 @@ fn main() {
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples as u64).max(1);
     println!(
-        "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps}",
-        case.gravity, case.c0, sim.dt
+        "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps} \
+         p(rho0)={:.1}",
+        case.gravity,
+        case.c0,
+        sim.dt,
+        case.background_pressure.unwrap_or(case.c0 * case.c0)
     );
     {
         // the initial droplet as the lattice has it

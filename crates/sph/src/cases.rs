@@ -174,6 +174,14 @@ pub struct WettingCase {
     /// droplet, 0 < θ < 180), e.g. the target angle so the droplet need not spread or
     /// dewet from 90° first. Lattice particles inside the cap are droplet.
     pub start_angle: Option<f64>,
+    /// The pressure of every phase at its reference density, p(ρ₀) = B(1 − p_b) of the Tait
+    /// EOS (γ = 1, B = ρ₀c²): `None` the lecture's p_b = 0, i.e. p(ρ₀) = ρ₀c² (default);
+    /// `Some(p)` sets p_b = 1 − p/B, the same sound speed and time step at another pressure
+    /// level. A uniform pressure exerts no force on a continuum, but in SPH it acts on every
+    /// particle whose neighbours are not evenly spaced, pushing it towards even spacing; a
+    /// higher level damps the particle-scale vortex at the contact line (docs/wetting.md
+    /// §6.1; [`stable_background_pressure`] gives the largest level the time step allows).
+    pub background_pressure: Option<f64>,
 }
 
 impl Default for WettingCase {
@@ -190,8 +198,19 @@ impl Default for WettingCase {
             radius: 0.1875,
             c0: 10.0,
             start_angle: None,
+            background_pressure: None,
         }
     }
+}
+
+/// The largest background pressure that the time step `dt` keeps stable at spacing `dx` and
+/// density `rho`: `p = ρ (0.4 dx/dt)²`. A uniform pressure p acts on the particle arrangement
+/// like a sound speed √(p/ρ) on the particle scale (the force on a particle displaced from
+/// even spacing grows with p/dx), so explicit integration needs √(p/ρ)·dt/dx below about
+/// 2/π ≈ 0.64 (measured: at nx = 60 a level of 2500, √(p/ρ)dt/dx = 0.66, went unstable); 0.4
+/// keeps a margin. With the capillary step `dt = ¼√(ρdx³/(6α))` this is `p = 15.4 α/dx`.
+pub fn stable_background_pressure(dx: f64, dt: f64, rho: f64) -> f64 {
+    rho * (0.4 * dx / dt).powi(2)
 }
 
 /// The circular cap of area π r²/2 (the half-disc of radius `r`) meeting a wall at `theta_deg`
@@ -268,7 +287,30 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         wall_bit,
         (case.gravity, weighed),
     );
+    if let Some(p) = case.background_pressure {
+        set_background_pressure(&mut sim, p, case.c0, dx);
+    }
     (sim, ylo)
+}
+
+/// Re-sets `sph/taitwater/multiphase` of the three wetting types (ρ₀ = 1, γ = 1, η = 0.05,
+/// h = 3dx) with the p_b that gives the pressure `p` at ρ₀: `p_b = 1 − p/(ρ₀c²)`.
+fn set_background_pressure(sim: &mut Simulation, p: f64, c0: f64, dx: f64) {
+    let ff = sim.forcefield.as_mut().expect("force field");
+    for i in 1..=3 {
+        for j in i..=3 {
+            let c = Coeff::TaitWaterMultiphase {
+                rho0: 1.0,
+                c0,
+                eta: 0.05,
+                gamma: 1.0,
+                h: 3.0 * dx,
+                pb: 1.0 - p / (c0 * c0),
+            };
+            ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, c)
+                .expect("valid coefficients");
+        }
+    }
 }
 
 /// The 2-D periodic box `[0, lx] × [0, ly]` of the wetting cases with three types, and the

@@ -39,8 +39,6 @@ struct Ctx<'a> {
     form: StressForm,
     dim: usize,
     nt1: usize,
-    /// The colour kernel (quintic), for the mirror images of `StressForm::wall_reflected_colour`.
-    kernel: crate::kernel::KernelFn,
 }
 
 /// Stress, wall force and α-weighted colour vector `c_i = Σ_b α_ab g_ib` of owned particle
@@ -106,14 +104,18 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         .enumerate()
         .fold(DVec3::ZERO, |acc, (b, &gb)| acc + alpha(ti, b) * gb);
     // Π_i = Σ_b α_ab |g_b| (I − n_b n_b), rigid walls left out
-    let wall_free = |b: usize| {
-        if walls && c.rigid[b] {
-            0.0
-        } else {
-            alpha(ti, b)
-        }
-    };
-    let stress = interface_stress(g, wall_free, c.dim, c.form.full_isotropic);
+    let stress = interface_stress(
+        g,
+        |b| {
+            if walls && c.rigid[b] {
+                0.0
+            } else {
+                alpha(ti, b)
+            }
+        },
+        c.dim,
+        c.form.full_isotropic,
+    );
     if !walls {
         return (stress, DVec3::ZERO, colour);
     }
@@ -124,19 +126,21 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     else {
         return (stress, DVec3::ZERO, colour);
     };
+    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
+    // so the divergence next to the wall sees a full kernel), but a rigid wall pushes only
+    // along its normal: the tangential part of that reaction is dropped.
+    let mut mirror = DVec3::ZERO;
     // the wall normal, the distance from the wall surface and the wall spacing, from the
     // wall particles' geometry (else the nearest particle along the unit colour gradient)
     let mut frame = WallFrame::new(g[w].normalize(), c.form.wall_geometry);
     // L = Σ_{j fluid} (V_j²/V_i)(−F) r_ij⊗r_ij (= I for a full kernel; Bonet & Lok 1999)
     let mut l = glam::DMat3::ZERO;
-    // s = Σ_{j wall} (V_i² + V_j²) F_ij r_ij: the wall pairs' reaction below is Π_i·s
-    let mut s = DVec3::ZERO;
     for (j, f) in pairs() {
         let d = xi - c.x[j];
         let vj = c.vol[j];
         let tj = c.kind[j] as usize;
         if c.rigid[tj] {
-            s += ((vol_i * vol_i + vj * vj) * f) * d;
+            mirror += ((vol_i * vol_i + vj * vj) * f) * stress.mul(d);
             if tj == w {
                 frame.add(d, vj, f, c.wall[j], c.dim);
             }
@@ -145,69 +149,8 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
             l += glam::DMat3::from_cols(k * d.x * d, k * d.y * d, k * d.z * d);
         }
     }
-    if c.dim == 2 {
-        l.z_axis = DVec3::Z;
-    }
-    let l_inv = (l.determinant() > 1e-6).then(|| l.inverse());
-    // optionally the stress of the corrected gradients L⁻¹g_b (StressForm::wall_corrected_stress):
-    // the raw gradient shrinks within h of the wall, and with it the discrete tension
-    let stress = match l_inv {
-        Some(li) if c.form.wall_corrected_stress => {
-            let mut gc = [DVec3::ZERO; MAX_TYPES];
-            for (b, &gb) in g.iter().enumerate() {
-                gc[b] = li * gb;
-            }
-            interface_stress(&gc[..c.nt1], wall_free, c.dim, c.form.full_isotropic)
-        }
-        _ => stress,
-    };
-    // (1) The wall continues the fluid's stress (pairs with wall particles j use Π_j := Π_i,
-    // so the divergence next to the wall sees a full kernel): Σ_{j wall} (V_i²+V_j²)F Π_i·r_ij
-    // = Π_i·s, but a rigid wall pushes only along its normal: the tangential part is dropped.
     let (nw, dist, spacing) = frame.finish();
-    let stress = if c.form.wall_reflected_colour {
-        // the colour gradients with the mirror images of the fluid neighbours (and of i)
-        // across the wall surface, taken as the plane at distance d along n_w: an image of
-        // j at distance d_j = d + (x_j − x_i)·n_w sits at x_j − 2 d_j n_w, and adds
-        // (V_j²/V_i)(−F(|r|)) r, r = x_i − x_j', to the gradient of j's phase
-        let mut gr = [DVec3::ZERO; MAX_TYPES];
-        gr[..c.nt1].copy_from_slice(g);
-        let mut image = |j: usize, tj: usize, hj: f64| {
-            let dj = dist + (c.x[j] - xi).dot(nw);
-            let r = 2.0 * dj * nw + (xi - c.x[j]);
-            let len = r.length();
-            if dj > 0.0 && len < hj {
-                let vj = c.vol[j];
-                gr[tj] += (-vj * vj * inv_vol_i * c.kernel.f(len, hj)) * r;
-            }
-        };
-        image(i, ti, h(ti, ti));
-        for (j, _) in pairs() {
-            let tj = c.kind[j] as usize;
-            if !c.rigid[tj] {
-                image(j, tj, h(ti, tj));
-            }
-        }
-        // EXPERIMENT: 8 magnitude reflected, direction raw; 16 direction reflected, magnitude raw
-        if c.form.wall_reaction & 24 != 0 {
-            for b in 0..c.nt1 {
-                let (raw, refl) = (g[b], gr[b]);
-                gr[b] = if c.form.wall_reaction & 8 != 0 {
-                    raw.normalize_or_zero() * refl.length()
-                } else {
-                    refl.normalize_or_zero() * raw.length()
-                };
-            }
-        }
-        interface_stress(&gr[..c.nt1], wall_free, c.dim, c.form.full_isotropic)
-    } else {
-        stress
-    };
-    let mirror = match c.form.wall_reaction & 3 {
-        1 => DVec3::ZERO,
-        2 => stress.mul(s),
-        _ => nw * nw.dot(stress.mul(s)),
-    };
+    let mirror = nw * nw.dot(mirror);
     // (2) The contact-line force: the jump of the wall tensions across the contact line,
     // spread over the fluid interfaces' layer within h of the wall:
     // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(D/2), χ = (1 − d/D)₊, ∫χ dd = D/2,
@@ -217,12 +160,16 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     // lattice the kink of χ falls between two rows, so the rows' midpoint sum of χ is D/2
     let depth = h(ti, w) - spacing;
     let chi = (1.0 - dist.max(0.0) / depth).max(0.0);
-    if chi == 0.0 || depth <= 0.0 || c.form.wall_reaction & 4 != 0 {
+    if chi == 0.0 || depth <= 0.0 {
         return (stress, mirror, colour);
     }
-    let Some(l_inv) = l_inv else {
+    if c.dim == 2 {
+        l.z_axis = DVec3::Z;
+    }
+    if l.determinant() <= 1e-6 {
         return (stress, mirror, colour);
-    };
+    }
+    let l_inv = l.inverse();
     let alpha_aw = alpha(ti, w);
     let mut f = DVec3::ZERO;
     for (b, &gb) in g.iter().enumerate() {
@@ -295,7 +242,6 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
         form,
         dim,
         nt1: ff.ntypes() + 1,
-        kernel,
     };
     let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
 
@@ -367,7 +313,6 @@ pub fn fused(
         form,
         dim,
         nt1,
-        kernel: Kernel::Quintic.in_dim(dim),
     };
     // the stress is written while the rows (in the same scratch) are read
     let mut stress = std::mem::take(&mut s.stress);

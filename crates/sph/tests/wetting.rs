@@ -445,3 +445,52 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
         want.base_width
     );
 }
+
+/// Spurious currents (issue 4, item 5; docs/wetting.md §6.1). Law: a droplet at its
+/// equilibrium shape is at rest, u = 0, so every speed is an error; measured as the capillary
+/// number Ca = η u_max/α_gd of the mean over the second half of the per-sample largest fluid
+/// speed (10 samples of t ∈ [0.3, 0.6]). Case 2 (Young 60°) from a cap at 60°, nx = 40, c = 10:
+/// with the lecture's pressure level (p(ρ₀) = ρc² = 100) Ca = 1.16e-2; with the largest
+/// background pressure the time step allows (`stable_background_pressure`: 614) 5.7e-3.
+/// The bounds (8e-3, and at most 0.65 of the lecture level's value) are those measurements
+/// with a margin for the scatter of a 10-sample mean (±10 %): a regression bound on a model
+/// error that does not vanish with resolution (Ca ≈ 9e-3 at nx = 121 without the background
+/// pressure, 4e-3 with it), not a convergence check. The option moves the angle (+3.2° at
+/// nx = 40, +1.9° at nx = 121 for case 2), so the angle is checked within 4° here.
+#[test]
+fn background_pressure_halves_the_spurious_currents() {
+    let nx = 40;
+    let run = |case: &WettingCase| {
+        let (mut sim, ylo) = cases::wetting(nx, case);
+        let (mut u, mut theta, mut k) = (0.0, 0.0, 0.0);
+        each_late_sample(&mut sim, 0.6, 20, |sim| {
+            let p = &sim.particles;
+            u += (0..p.n_local())
+                .filter(|&i| p.kind[i] != 3)
+                .map(|i| p.v[i].length())
+                .fold(0.0, f64::max);
+            theta += measure(sim, nx, ylo).theta_fit_deg;
+            k += 1.0;
+        });
+        (0.05 * u / k, theta / k)
+    };
+    let lecture = WettingCase {
+        start_angle: Some(60.0),
+        ..tensions(1.0, 1.0, 0.5)
+    };
+    let dt = cases::wetting(nx, &lecture).0.dt;
+    let p_bg = cases::stable_background_pressure(1.0 / nx as f64, dt, 1.0);
+    let damped = WettingCase {
+        background_pressure: Some(p_bg),
+        ..lecture
+    };
+    let (ca0, theta0) = run(&lecture);
+    let (ca, theta) = run(&damped);
+    println!(
+        "case 2 from a 60° cap, nx = {nx}: Ca = {ca0:.2e} ({theta0:.2}°) at p(ρ₀) = 100, \
+         {ca:.2e} ({theta:.2}°) at p(ρ₀) = {p_bg:.0}"
+    );
+    assert!(ca < 8e-3, "Ca = {ca}");
+    assert!(ca < 0.65 * ca0, "Ca = {ca} against {ca0}");
+    assert!((theta - 60.0).abs() < 4.0, "{theta} vs 60");
+}

@@ -96,24 +96,6 @@ pub struct StressForm {
     /// particles (the unit wall colour gradient, the nearest particle along it less half a
     /// spacing; right for particle rows parallel to the surface) (false).
     pub wall_geometry: bool,
-    /// With `rigid_walls`: the fluid interfaces' stress of a particle that sees wall
-    /// particles is built from the gradient corrected for the part of the kernel the wall
-    /// cuts off, `Π_i = Σ_b α_ab |L_i⁻¹g_ib| (I − n n)`, n along `L_i⁻¹g_ib` (Bonet & Lok
-    /// 1999; L as in the contact-line force) (true), or from the raw gradient `g_ib` (false).
-    /// The raw gradient of an interface that meets the wall shrinks within h of it (the wall
-    /// removes part of each particle's kernel), so the discrete tension falls towards the
-    /// wall; a tension that varies along an interface pulls the interface towards the higher
-    /// tension (a Marangoni stress), which no pressure can balance: a steady vortex at every
-    /// contact point (docs/wetting.md §6.1).
-    pub wall_corrected_stress: bool,
-    /// EXPERIMENT: 0 normal reaction (default), 1 none, 2 full (tangential kept).
-    pub wall_reaction: u8,
-    /// With `rigid_walls`: the fluid interfaces' stress of a particle within h of a wall is
-    /// built from colour gradients that include the fluid neighbours' mirror images across the
-    /// wall surface (true), which fill the part of the kernel the wall cuts off with the
-    /// reflected colour field, or from the fluid neighbours alone (false). The contact-line
-    /// force keeps the gradients of the fluid alone.
-    pub wall_reflected_colour: bool,
 }
 
 impl StressForm {
@@ -124,9 +106,6 @@ impl StressForm {
         rigid_walls: false,
         hold_wall_density: false,
         wall_geometry: false,
-        wall_corrected_stress: false,
-        wall_reaction: 0,
-        wall_reflected_colour: false,
     };
     /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
@@ -135,9 +114,6 @@ impl StressForm {
         rigid_walls: true,
         hold_wall_density: true,
         wall_geometry: true,
-        wall_corrected_stress: false,
-        wall_reaction: 0,
-        wall_reflected_colour: false,
     };
 }
 
