@@ -7,7 +7,8 @@
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, never below 10), `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
+//! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10),
+//! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
 //! `WettingCase::background_pressure`; auto: `cases::stable_background_pressure` of the run's
 //! time step; default the lecture's p_b = 0, p = ρc²), `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
@@ -19,7 +20,8 @@
 mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
-use sph::cases::{self, WettingCase};
+use meniscus_analysis::sessile::fit_droplet_profile;
+use sph::cases::{self, WallModel, WettingCase};
 use sph::*;
 
 fn main() {
@@ -44,11 +46,18 @@ fn main() {
         weightless_gas: num("weightless", 0.0) != 0.0,
         radius: num("r", 0.1875),
         // c=auto: Morris's condition on the Laplace pressure of the equilibrium cap
-        // (δ = `delta`, default 1 %), never below the lecture's 10
+        // (δ = `delta`, default 1 %) and the interface-stress condition at this spacing for the
+        // largest tension, never below the lecture's 10
         c0: match kv.get("c").map(String::as_str) {
             Some("auto") => {
                 let r_eq = cases::cap_of_half_disc_area(num("r", 0.1875), young).0;
-                cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.01), 2).max(10.0)
+                let amax = match wall {
+                    WallModel::Tensions { gd, gw, dw } => gd.max(gw).max(dw),
+                    WallModel::Angle { gd, .. } => gd,
+                };
+                cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.01), 2)
+                    .max(cases::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
+                    .max(10.0)
             }
             _ => num("c", 10.0),
         },
@@ -136,7 +145,12 @@ fn main() {
         }
     }
     println!("    t   fit°    cap°   u_max   u_rms  rho_g,min(CL) rho_min(all)");
-    let mut late: Vec<[f64; 8]> = Vec::new();
+    let mut late: Vec<[f64; 9]> = Vec::new();
+    let ell = if case.gravity != 0.0 && case.weightless_gas {
+        Some((gd / case.gravity).sqrt())
+    } else {
+        None
+    };
     let t0 = std::time::Instant::now();
     common::in_chunks(&mut sim, n_steps, per, |sim| {
         let p = &sim.particles;
@@ -146,6 +160,9 @@ fn main() {
         let mut params = ContactAngleParams::new(2u32, dx, WallSurface::Height(ylo));
         params.wall_type = Some(3);
         let ca = contact_angle(&xs, &ys, &p.kind[..n], &params);
+        let prof = ell
+            .and_then(|l| fit_droplet_profile(&xs, &ys, &p.kind[..n], &params, l).ok())
+            .map_or(f64::NAN, |f| f.theta_deg);
         let fluid: Vec<usize> = (0..n).filter(|&i| p.kind[i] != 3).collect();
         let imax = fluid
             .iter()
@@ -194,7 +211,7 @@ fn main() {
             sim.time
         );
         if sim.time >= 0.5 * t_end - 1e-12 {
-            late.push([fit, cap, umax, urms, rho_cl, sim.time, hw, ww]);
+            late.push([fit, cap, umax, urms, rho_cl, sim.time, hw, ww, prof]);
         }
     });
     // drift of the fit angle over the window: least-squares slope, degrees per unit time
@@ -242,14 +259,17 @@ fn main() {
         let theta_h = angle_from_height(m(6), area, ell).unwrap_or(f64::NAN);
         println!(
             "SESSILE Bo={:.3} height={:.4} (Young-Laplace {:.4}, circle {:.4}) base={:.4} \
-             (Young-Laplace {:.4}, circle {:.4}) theta_from_height={theta_h:.2}",
+             (Young-Laplace {:.4}, circle {:.4}) theta_from_height={theta_h:.2} \
+             theta_from_profile={:.2}±{:.2}",
             case.gravity * case.radius.powi(2) / gd,
             m(6),
             want.height,
             circle.height,
             m(7),
             want.base_width,
-            circle.base_width
+            circle.base_width,
+            m(8),
+            sd(8)
         );
     }
 }
