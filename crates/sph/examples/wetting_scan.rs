@@ -87,7 +87,6 @@ fn main() {
         rigid_walls,
         hold_wall_density: false,
         wall_geometry: rigid_walls,
-        wall_row_young: false,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -103,13 +102,6 @@ fn main() {
     };
     if let Some(f) = f {
         sim.forcefield.as_mut().unwrap().set_stress_form(f);
-    }
-    if kv.has("rowyoung") {
-        let ff = sim.forcefield.as_mut().unwrap();
-        ff.set_stress_form(StressForm {
-            wall_row_young: true,
-            ..ff.stress_form()
-        });
     }
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;

@@ -39,7 +39,6 @@ struct Ctx<'a> {
     form: StressForm,
     dim: usize,
     nt1: usize,
-    kernel: crate::kernel::KernelFn,
 }
 
 /// Stress, wall force and α-weighted colour vector `c_i = Σ_b α_ab g_ib` of owned particle
@@ -151,54 +150,7 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         }
     }
     let (nw, dist, spacing) = frame.finish();
-    let mut mirror = nw * nw.dot(mirror);
-    let blend = ((1.5 * spacing - dist) / spacing).clamp(0.0, 1.0);
-    let stress = if c.form.wall_row_young && blend > 0.0 {
-        let mut shep = vol_i * c.kernel.w(0.0, h(ti, ti));
-        let mut sw = DVec3::ZERO;
-        for (j, f) in pairs() {
-            let d = xi - c.x[j];
-            let vj = c.vol[j];
-            let tj = c.kind[j] as usize;
-            if c.rigid[tj] {
-                sw += ((vol_i * vol_i + vj * vj) * f) * d;
-            } else {
-                shep += vj * c.kernel.w(d.length(), h(ti, tj));
-            }
-        }
-        let mut gy = [DVec3::ZERO; MAX_TYPES];
-        gy[..c.nt1].copy_from_slice(g);
-        for (b, &gb) in g.iter().enumerate() {
-            if c.rigid[b] || b == ti || gb == DVec3::ZERO || alpha(ti, b) == 0.0 {
-                continue;
-            }
-            let t = (gb - gb.dot(nw) * nw).normalize_or_zero();
-            if t == DVec3::ZERO {
-                continue;
-            }
-            let cos_a = ((alpha(b, w) - alpha(ti, w)) / alpha(ti, b)).clamp(-1.0, 1.0);
-            let sin_a = (1.0 - cos_a * cos_a).sqrt();
-            let ny = t * sin_a - nw * cos_a;
-            let n = (blend * ny + (1.0 - blend) * gb.normalize()).normalize_or_zero();
-            gy[b] = n * (gb.length() * (blend / shep + 1.0 - blend));
-        }
-        let st = interface_stress(
-            &gy[..c.nt1],
-            |b| {
-                if walls && c.rigid[b] {
-                    0.0
-                } else {
-                    alpha(ti, b)
-                }
-            },
-            c.dim,
-            c.form.full_isotropic,
-        );
-        mirror = nw * nw.dot(st.mul(sw));
-        st
-    } else {
-        stress
-    };
+    let mirror = nw * nw.dot(mirror);
     // (2) The contact-line force: the jump of the wall tensions across the contact line,
     // spread over the fluid interfaces' layer within h of the wall:
     // F_i = −V_i Σ_b (α_bw − α_aw) (I − n_w n_w)·L⁻¹g_ib · χ/(D/2), χ = (1 − d/D)₊, ∫χ dd = D/2,
@@ -290,7 +242,6 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
         form,
         dim,
         nt1: ff.ntypes() + 1,
-        kernel,
     };
     let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
 
@@ -362,7 +313,6 @@ pub fn fused(
         form,
         dim,
         nt1,
-        kernel: Kernel::Quintic.in_dim(dim),
     };
     // the stress is written while the rows (in the same scratch) are read
     let mut stress = std::mem::take(&mut s.stress);

@@ -96,8 +96,6 @@ pub struct StressForm {
     /// particles (the unit wall colour gradient, the nearest particle along it less half a
     /// spacing; right for particle rows parallel to the surface) (false).
     pub wall_geometry: bool,
-    /// EXPERIMENT: first fluid row's stress with the Young normal and the Shepard-normalised magnitude.
-    pub wall_row_young: bool,
 }
 
 impl StressForm {
@@ -108,7 +106,6 @@ impl StressForm {
         rigid_walls: false,
         hold_wall_density: false,
         wall_geometry: false,
-        wall_row_young: false,
     };
     /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
@@ -117,7 +114,6 @@ impl StressForm {
         rigid_walls: true,
         hold_wall_density: true,
         wall_geometry: true,
-        wall_row_young: false,
     };
 }
 
