@@ -472,13 +472,14 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
 /// equilibrium shape is at rest, u = 0, so every speed is an error; measured as the capillary
 /// number Ca = η u_max/α_gd of the mean over the second half of the per-sample largest fluid
 /// speed (10 samples of t ∈ [0.3, 0.6]). Case 2 (Young 60°) from a cap at 60°, nx = 40, c = 10:
-/// with the lecture's pressure level (p(ρ₀) = ρc² = 100) Ca = 1.16e-2; with the largest
-/// background pressure the time step allows (`stable_background_pressure`: 614) 5.7e-3.
-/// The bounds (8e-3, and at most 0.65 of the lecture level's value) are those measurements
-/// with a margin for the scatter of a 10-sample mean (±10 %): a regression bound on a model
-/// error that does not vanish with resolution (Ca ≈ 9e-3 at nx = 121 without the background
-/// pressure, 4e-3 with it), not a convergence check. The option moves the angle (+3.2° at
-/// nx = 40, +1.9° at nx = 121 for case 2), so the angle is checked within 4° here.
+/// with the lecture's pressure level (p(ρ₀) = ρc² = 100) Ca = 1.14e-2 (58.97°); with the
+/// largest background pressure the time step allows (`stable_background_pressure`: 614)
+/// 5.95e-3 (62.23°). The bounds (8e-3, and at most 0.65 of the lecture level's value; measured
+/// ratio 0.52) are those measurements with a margin for the scatter of a 10-sample mean
+/// (±10 %): a regression bound on a model error that does not vanish with resolution
+/// (Ca ≈ 9e-3 at nx = 121 without the background pressure, 4e-3 with it), not a convergence
+/// check. The option pins the contact line (hysteresis ±3° at nx = 60) and so moves the
+/// angle (+3.3° here, +1.9° at nx = 121 for case 2): the angle is checked within 4° only.
 #[test]
 fn background_pressure_halves_the_spurious_currents() {
     let nx = 40;
