@@ -7,7 +7,10 @@
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10), `r=0.1875`, `samples=20`, `dtalpha=A` (capillary time-step limit
+//! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10),
+//! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
+//! `WettingCase::background_pressure`; auto: `cases::stable_background_pressure` of the run's
+//! time step; default the lecture's p_b = 0, p = ρc²), `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
 //! Young's angle; or a cap at ANGLE degrees).
@@ -59,6 +62,23 @@ fn main() {
             _ => num("c", 10.0),
         },
         start_angle,
+        background_pressure: None,
+    };
+    let case = match kv.get("pbg").map(String::as_str) {
+        None => case,
+        // the largest level the time step allows (a first build gives the step)
+        Some("auto") => WettingCase {
+            background_pressure: Some(cases::stable_background_pressure(
+                1.0 / nx as f64,
+                cases::wetting(nx, &case).0.dt,
+                1.0,
+            )),
+            ..case
+        },
+        Some(_) => WettingCase {
+            background_pressure: Some(num("pbg", 0.0)),
+            ..case
+        },
     };
     let (mut sim, ylo) = cases::wetting(nx, &case);
     let custom = |per_interface, full_isotropic, rigid_walls| StressForm {
@@ -98,8 +118,12 @@ fn main() {
     let n_steps = (t_end / sim.dt).round() as u64;
     let per = (n_steps / samples as u64).max(1);
     println!(
-        "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps}",
-        case.gravity, case.c0, sim.dt
+        "nx={nx} form={form} wall={wall:?} g={} c={} young={young:.2} dt={:.4e} steps={n_steps} \
+         p(rho0)={:.1}",
+        case.gravity,
+        case.c0,
+        sim.dt,
+        case.background_pressure.unwrap_or(case.c0 * case.c0)
     );
     {
         // the initial droplet as the lattice has it
