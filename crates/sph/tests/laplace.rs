@@ -88,7 +88,9 @@ fn static_droplet_laplace_2d() {
     let dp = dp_sum / samples;
     let exact = alpha / r0;
     println!(
-        "Laplace 2-D: R/dx = {}, Δp = {dp:.4} vs σ/R = {exact:.4} (error {:.2} %), max spurious speed {umax:.3e} (Ca = {:.2e})",
+        "Laplace 2-D: R/dx = {}, Δp = {dp:.4} vs σ/R = {exact:.4} (error {:.2} %), largest speed in \
+         t ∈ [0.15, 0.3] {umax:.3e} (Ca = {:.2e}; the start's sound waves, not the steady spurious \
+         flow, which is Ca = 1.4e-3 over t ∈ [1, 2]: docs/wetting.md §6.1)",
         r0 / dx,
         100.0 * (dp - exact).abs() / exact,
         0.05 * umax / alpha
