@@ -199,7 +199,10 @@ impl Particles {
         assert_eq!(perm.len(), self.n_local);
         // one field at a time (one extra copy held at once), each gathered in parallel
         fn apply<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[usize]) {
-            let out: Vec<T> = perm.par_iter().map(|&k| v[k]).collect();
+            // the new array keeps the old one's capacity, which has room for the ghosts the
+            // halo appends next: an array of exactly n would be copied again by the first push
+            let mut out = Vec::with_capacity(v.capacity());
+            out.par_extend(perm.par_iter().map(|&k| v[k]));
             *v = out;
         }
         apply(&mut self.x, perm);

@@ -393,17 +393,13 @@ impl Simulation {
                 .rebuilds
                 .is_multiple_of(self.neighbor.sort_every as u64);
         if sort && rc > 0.0 {
+            // The grid's counting sort lists the particles cell after cell, each cell's in
+            // index order: the order of the keys (cell, index), which are distinct, so it is
+            // the same whatever the thread count, without a separate sort of the keys.
             let grid = CellGrid::build(&self.domain, &self.particles, range);
-            let n = self.particles.n_local();
-            let x = &self.particles.x;
-            let mut keys: Vec<(u32, usize)> = (0..n)
-                .into_par_iter()
-                .map(|i| (grid.cell_of(x[i]) as u32, i))
-                .collect();
-            // the keys are distinct, so every sort gives the same order
-            keys.par_sort_unstable();
-            if keys.iter().enumerate().any(|(k, &(_, i))| k != i) {
-                let perm: Vec<usize> = keys.into_iter().map(|(_, i)| i).collect();
+            let items = grid.items();
+            if items.iter().enumerate().any(|(k, &i)| k != i as usize) {
+                let perm: Vec<usize> = items.iter().map(|&i| i as usize).collect();
                 self.particles.permute(&perm);
             }
         }
