@@ -18,6 +18,9 @@ pub struct CellGrid {
     /// `start[c]..start[c+1]` indexes `items` for cell `c`.
     start: Vec<u32>,
     items: Vec<u32>,
+    /// Scratch of the binning, kept for the next one: each point's cell, each cell's next slot.
+    cells: Vec<u32>,
+    fill: Vec<u32>,
 }
 
 impl CellGrid {
@@ -27,10 +30,23 @@ impl CellGrid {
         Self::of_points(domain, &p.x, range)
     }
 
+    /// [`CellGrid::build`] into this grid, reusing its arrays.
+    pub fn rebuild(&mut self, domain: &Domain, p: &Particles, range: f64) {
+        self.rebin(domain, &p.x, range);
+    }
+
     /// Bins the points `x` (any set, e.g. one type's particles with their periodic images)
     /// into cells of edge ≥ `range`, covering the box grown by `range` on each side and every
     /// point.
     pub fn of_points(domain: &Domain, x: &[DVec3], range: f64) -> Self {
+        let mut grid = Self::default();
+        grid.rebin(domain, x, range);
+        grid
+    }
+
+    /// [`CellGrid::of_points`] into this grid, reusing its arrays (a grid rebuilt at every
+    /// list rebuild then allocates, and touches fresh pages, only when it grows).
+    pub fn rebin(&mut self, domain: &Domain, x: &[DVec3], range: f64) {
         let mut lo = domain.lo;
         let mut hi = domain.hi;
         for a in 0..3 {
@@ -42,18 +58,32 @@ impl CellGrid {
             lo[a] -= range;
             hi[a] += range;
         }
-        // also cover particles that drifted outside (between rebuilds, or on non-periodic axes)
-        for x in x {
-            for a in 0..domain.dim {
-                lo[a] = lo[a].min(x[a]);
-                hi[a] = hi[a].max(x[a]);
-            }
+        // also cover particles that drifted outside (between rebuilds, or on non-periodic
+        // axes); min and max are exact, so the blocks' order does not change the bounds
+        let dim = domain.dim;
+        let (plo, phi) = x
+            .par_chunks(4096)
+            .map(|c| {
+                let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+                for &x in c {
+                    lo = lo.min(x);
+                    hi = hi.max(x);
+                }
+                (lo, hi)
+            })
+            .reduce(
+                || (DVec3::INFINITY, DVec3::NEG_INFINITY),
+                |a, b| (a.0.min(b.0), a.1.max(b.1)),
+            );
+        for a in 0..dim {
+            lo[a] = lo[a].min(plo[a]);
+            hi[a] = hi[a].max(phi[a]);
         }
         // Cells of edge ≥ range, but never many more cells than particles: a tiny range in a
         // large box (or a sparse set-up) must not allocate a huge grid.
         let max_cells = (8 * x.len()).max(64) as f64;
         let mut edge = range.max(f64::MIN_POSITIVE);
-        let ext: Vec<f64> = (0..domain.dim).map(|a| (hi[a] - lo[a]).max(edge)).collect();
+        let ext: Vec<f64> = (0..dim).map(|a| (hi[a] - lo[a]).max(edge)).collect();
         let count = |e: f64| {
             ext.iter()
                 .map(|x| (x / e).floor().max(1.0))
@@ -64,33 +94,40 @@ impl CellGrid {
         }
         let mut dims = [1usize; 3];
         let mut inv = DVec3::ZERO;
-        for a in 0..domain.dim {
+        for a in 0..dim {
             let n = ((ext[a] / edge).floor() as usize).max(1);
             dims[a] = n;
             inv[a] = n as f64 / ext[a];
         }
         let ncell = dims[0] * dims[1] * dims[2];
-        let mut grid = CellGrid {
-            origin: lo,
-            inv_size: inv,
-            dims,
-            start: vec![0; ncell + 1],
-            items: vec![0; x.len()],
-        };
-        let cells: Vec<u32> = x.iter().map(|&x| grid.cell_of(x) as u32).collect();
+        self.origin = lo;
+        self.inv_size = inv;
+        self.dims = dims;
+        // each point's cell in parallel; the counting sort after it is serial (a histogram
+        // and a scatter, a few instructions per point) and keeps each cell's points in index
+        // order
+        let mut cells = std::mem::take(&mut self.cells);
+        cells.clear();
+        let me = &*self;
+        cells.par_extend(x.par_iter().map(|&x| me.cell_of(x) as u32));
+        self.start.clear();
+        self.start.resize(ncell + 1, 0);
         for &c in &cells {
-            grid.start[c as usize + 1] += 1;
+            self.start[c as usize + 1] += 1;
         }
         for c in 0..ncell {
-            grid.start[c + 1] += grid.start[c];
+            self.start[c + 1] += self.start[c];
         }
-        let mut fill = grid.start.clone();
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.start[..ncell]);
+        // every slot is written below, so the old contents need no zeroing
+        self.items.resize(x.len(), 0);
         for (i, &c) in cells.iter().enumerate() {
-            let slot = &mut fill[c as usize];
-            grid.items[*slot as usize] = i as u32;
+            let slot = &mut self.fill[c as usize];
+            self.items[*slot as usize] = i as u32;
             *slot += 1;
         }
-        grid
+        self.cells = cells;
     }
 
     /// Integer cell coordinates of a position (clamped to the grid).
@@ -246,6 +283,10 @@ pub struct NeighborList {
     /// Counts the rebuilds, so that a pass keeping a layout derived from the rows (the fused
     /// half rows) knows when to derive it again.
     pub generation: u64,
+    /// The build's cell grid and the positions in its order (one array per axis), kept so
+    /// that the next build reuses their storage.
+    grid: CellGrid,
+    sorted: [Vec<f64>; 3],
 }
 
 /// Particles per parallel work item when building lists.
@@ -269,8 +310,11 @@ impl NeighborList {
         self.generation += 1;
         self.range = range;
         self.skin = skin;
-        self.x_built.clear();
-        self.x_built.extend_from_slice(&p.x[..n]);
+        self.x_built.resize(n, DVec3::ZERO);
+        self.x_built
+            .par_iter_mut()
+            .zip(&p.x[..n])
+            .for_each(|(b, &x)| *b = x);
         self.offsets.clear();
         self.offsets.resize(n + 1, 0);
         if range <= 0.0 {
@@ -278,7 +322,8 @@ impl NeighborList {
             self.neighbors.clear();
             return;
         }
-        let grid = CellGrid::build(domain, p, range);
+        let mut grid = std::mem::take(&mut self.grid);
+        grid.rebuild(domain, p, range);
         let r2 = range * range;
         let dim = domain.dim;
         let x = &p.x;
@@ -286,18 +331,19 @@ impl NeighborList {
         // The positions in the grid's order, one array per axis: the distance tests of a run
         // of cells then read consecutive memory, without an index per candidate, and the
         // count vectorises. r² = dx² + dy² + dz² in this order, as `length_squared`.
-        let mut sx = vec![0.0; items.len()];
-        let mut sy = vec![0.0; items.len()];
-        let mut sz = vec![0.0; items.len()];
-        sx.par_iter_mut()
-            .zip(sy.par_iter_mut())
-            .zip(sz.par_iter_mut())
+        let [mut ox, mut oy, mut oz] = std::mem::take(&mut self.sorted);
+        for s in [&mut ox, &mut oy, &mut oz] {
+            s.resize(items.len(), 0.0);
+        }
+        ox.par_iter_mut()
+            .zip(oy.par_iter_mut())
+            .zip(oz.par_iter_mut())
             .zip(items.par_iter())
             .for_each(|(((a, b), c), &j)| {
                 let q = x[j as usize];
                 (*a, *b, *c) = (q.x, q.y, q.z);
             });
-        let (sx, sy, sz) = (&sx[..], &sy[..sx.len()], &sz[..sx.len()]);
+        let (sx, sy, sz) = (&ox[..], &oy[..ox.len()], &oz[..ox.len()]);
         self.offsets[1..]
             .par_iter_mut()
             .enumerate()
@@ -318,7 +364,8 @@ impl NeighborList {
             self.offsets[i + 1] += self.offsets[i];
         }
         let total = self.offsets[n] as usize;
-        self.neighbors.clear();
+        // the fill writes every slot: only a list longer than the last one needs new
+        // (zeroed) storage, and a serial memset of the whole list is saved
         self.neighbors.resize(total, 0);
         // fill: split the list into the rows of CHUNK particles and fill them in parallel;
         // the candidates within range go to a buffer without a branch (the index advances by
@@ -348,6 +395,8 @@ impl NeighborList {
                 k += w;
             }
         });
+        self.sorted = [ox, oy, oz];
+        self.grid = grid;
     }
 
     /// Neighbours of owned particle `i`.

@@ -173,6 +173,8 @@ pub struct Simulation {
     scratch: Scratch,
     fused: Option<Vec<FusedPair>>,
     fscratch: FusedScratch,
+    /// The cell grid of the sort by cell, kept so that each rebuild reuses its storage.
+    sort_grid: CellGrid,
     buf: Vec<f64>,
     last_good: Option<Snapshot>,
     next_id: u64,
@@ -224,6 +226,7 @@ impl Simulation {
             scratch: Scratch::default(),
             fused: None,
             fscratch: FusedScratch::default(),
+            sort_grid: CellGrid::default(),
             buf: Vec::new(),
             last_good: None,
             next_id: 1,
@@ -396,8 +399,9 @@ impl Simulation {
             // The grid's counting sort lists the particles cell after cell, each cell's in
             // index order: the order of the keys (cell, index), which are distinct, so it is
             // the same whatever the thread count, without a separate sort of the keys.
-            let grid = CellGrid::build(&self.domain, &self.particles, range);
-            let items = grid.items();
+            self.sort_grid
+                .rebuild(&self.domain, &self.particles, range);
+            let items = self.sort_grid.items();
             if items.iter().enumerate().any(|(k, &i)| k != i as usize) {
                 let perm: Vec<usize> = items.iter().map(|&i| i as usize).collect();
                 self.particles.permute(&perm);
