@@ -405,13 +405,20 @@ impl NeighborList {
         &self.neighbors[self.offsets[i] as usize..self.offsets[i + 1] as usize]
     }
 
+    /// The owned positions at the build and the squared displacement beyond which the list
+    /// is stale: a particle at `x` with `(x - built[i]).length_squared() > lim` makes
+    /// [`NeighborList::stale`] true (for a loop that tests this on the way).
+    pub fn built(&self) -> (&[DVec3], f64) {
+        (&self.x_built, 0.25 * self.skin * self.skin)
+    }
+
     /// Whether some owned particle moved more than half the skin since the build (or the
     /// particle count changed), so that the list may miss a pair.
     pub fn stale(&self, p: &Particles) -> bool {
         if self.x_built.len() != p.n_local() {
             return true;
         }
-        let lim = 0.25 * self.skin * self.skin;
+        let lim = self.built().1;
         p.x[..p.n_local()]
             .par_iter()
             .zip(self.x_built.par_iter())

@@ -181,6 +181,9 @@ pub struct Simulation {
     ready: bool,
 }
 
+/// Particles per block of the integration loops: a few blocks per thread, each a plain loop.
+const INTEGRATE_CHUNK: usize = 2048;
+
 impl Simulation {
     /// An empty simulation in `domain` with `ntypes` types.
     pub fn new(domain: Domain, ntypes: u32, per_type_mass: bool) -> Result<Self> {
@@ -370,7 +373,7 @@ impl Simulation {
         let t0 = Instant::now();
         self.particles.clear_ghosts();
         // a runaway particle is reported before wrapping or binning it
-        self.check_blow_up()?;
+        self.check_blow_up(None)?;
         self.domain.wrap(&mut self.particles);
         let rc = self.cutoff();
         let skin = self.skin();
@@ -399,8 +402,7 @@ impl Simulation {
             // The grid's counting sort lists the particles cell after cell, each cell's in
             // index order: the order of the keys (cell, index), which are distinct, so it is
             // the same whatever the thread count, without a separate sort of the keys.
-            self.sort_grid
-                .rebuild(&self.domain, &self.particles, range);
+            self.sort_grid.rebuild(&self.domain, &self.particles, range);
             let items = self.sort_grid.items();
             if items.iter().enumerate().any(|(k, &i)| k != i as usize) {
                 let perm: Vec<usize> = items.iter().map(|&i| i as usize).collect();
@@ -418,11 +420,12 @@ impl Simulation {
         Ok(())
     }
 
-    /// Ghosts and lists are valid for the current positions.
-    fn refresh_neighbors(&mut self) -> Result<()> {
+    /// Ghosts and lists are valid for the current positions. `stale`: the list's staleness
+    /// when the integration already tested it ([`Simulation::initial_integrate`]).
+    fn refresh_neighbors(&mut self, stale: Option<bool>) -> Result<()> {
         // Shrink-wrapped faces are moved at rebuilds only, as in LAMMPS; between rebuilds the
         // cell grid still covers particles that moved past them.
-        if !self.ready || self.nlist.stale(&self.particles) {
+        if !self.ready || stale.unwrap_or_else(|| self.nlist.stale(&self.particles)) {
             self.rebuild()?;
             self.ready = true;
         } else {
@@ -699,12 +702,28 @@ impl Simulation {
         res
     }
 
-    /// First half of `fix meso` / `fix meso/stationary`.
-    fn initial_integrate(&mut self) {
+    /// The index of the last integrating fix (`fix meso`, `fix meso/stationary`): its loops
+    /// also run the whole-particle checks that follow the integration (list staleness after
+    /// the first half, the blow-up scan after the second), which saves a parallel loop and a
+    /// sweep over the positions each.
+    fn last_integrator(&self) -> Option<usize> {
+        self.fixes
+            .iter()
+            .rposition(|nf| matches!(nf.fix, Fix::Meso | Fix::MesoStationary))
+    }
+
+    /// First half of `fix meso` / `fix meso/stationary`. Returns, when an integrating fix ran
+    /// and the list covers the current particles, whether the list is stale
+    /// ([`NeighborList::stale`], computed in the last fix's loop after its update).
+    fn initial_integrate(&mut self) -> Option<bool> {
         let dt = self.dt;
         let dtf = 0.5 * dt;
         let n = self.particles.n_local();
-        for nf in &self.fixes {
+        let last = self.last_integrator()?;
+        let (xb, lim) = self.nlist.built();
+        let check = xb.len() == n;
+        let mut stale = false;
+        for (k, nf) in self.fixes.iter().enumerate() {
             let g = nf.group;
             let p = &mut self.particles;
             let meso = match nf.fix {
@@ -712,40 +731,57 @@ impl Simulation {
                 Fix::MesoStationary => false,
                 _ => continue,
             };
-            (
-                p.x[..n].par_iter_mut(),
-                p.v[..n].par_iter_mut(),
-                p.vest[..n].par_iter_mut(),
-                p.e[..n].par_iter_mut(),
-                p.rho[..n].par_iter_mut(),
-                p.f[..n].par_iter(),
-                p.de[..n].par_iter(),
-                p.drho[..n].par_iter(),
-                p.mass[..n].par_iter(),
-                p.mask[..n].par_iter(),
-            )
-                .into_par_iter()
-                .for_each(|(x, v, vest, e, rho, f, de, drho, m, mask)| {
-                    if mask & g == 0 {
-                        return;
+            let check = check && k == last;
+            let (f, de, drho, mass, mask) = (&p.f, &p.de, &p.drho, &p.mass, &p.mask);
+            // blocks of particles, each a plain loop over its slices; one bool per block
+            stale |= p.x[..n]
+                .par_chunks_mut(INTEGRATE_CHUNK)
+                .zip(p.v[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .zip(p.vest[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .zip(p.e[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .zip(p.rho[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .enumerate()
+                .map(|(b, ((((x, v), vest), e), rho))| {
+                    let s = b * INTEGRATE_CHUNK;
+                    let m = x.len();
+                    let (f, de, drho) = (&f[s..s + m], &de[s..s + m], &drho[s..s + m]);
+                    let (mass, mask) = (&mass[s..s + m], &mask[s..s + m]);
+                    for i in 0..m {
+                        if mask[i] & g == 0 {
+                            continue;
+                        }
+                        e[i] += dtf * de[i];
+                        rho[i] += dtf * drho[i];
+                        if meso {
+                            let dtfm = dtf / mass[i];
+                            vest[i] = v[i] + 2.0 * dtfm * f[i];
+                            v[i] += dtfm * f[i];
+                            x[i] += dt * v[i];
+                        }
                     }
-                    *e += dtf * de;
-                    *rho += dtf * drho;
-                    if meso {
-                        let dtfm = dtf / m;
-                        *vest = *v + 2.0 * dtfm * *f;
-                        *v += dtfm * *f;
-                        *x += dt * *v;
+                    let mut moved = false;
+                    if check {
+                        for (a, b) in x.iter().zip(&xb[s..s + m]) {
+                            moved |= (*a - *b).length_squared() > lim;
+                        }
                     }
-                });
+                    moved
+                })
+                .reduce(|| false, |a, b| a | b);
         }
+        check.then_some(stale)
     }
 
-    /// Second half of `fix meso` / `fix meso/stationary`.
-    fn final_integrate(&mut self) {
+    /// Second half of `fix meso` / `fix meso/stationary`. Returns, when an integrating fix
+    /// ran, whether some owned particle fails the blow-up scan of
+    /// [`Simulation::check_blow_up`] (computed in the last fix's loop after its update).
+    fn final_integrate(&mut self) -> Option<bool> {
         let dtf = 0.5 * self.dt;
         let n = self.particles.n_local();
-        for nf in &self.fixes {
+        let last = self.last_integrator()?;
+        let ok = self.blow_up_test();
+        let mut bad = false;
+        for (k, nf) in self.fixes.iter().enumerate() {
             let g = nf.group;
             let p = &mut self.particles;
             let meso = match nf.fix {
@@ -753,28 +789,40 @@ impl Simulation {
                 Fix::MesoStationary => false,
                 _ => continue,
             };
-            (
-                p.v[..n].par_iter_mut(),
-                p.e[..n].par_iter_mut(),
-                p.rho[..n].par_iter_mut(),
-                p.f[..n].par_iter(),
-                p.de[..n].par_iter(),
-                p.drho[..n].par_iter(),
-                p.mass[..n].par_iter(),
-                p.mask[..n].par_iter(),
-            )
-                .into_par_iter()
-                .for_each(|(v, e, rho, f, de, drho, m, mask)| {
-                    if mask & g == 0 {
-                        return;
+            let check = k == last;
+            let (x, f, de, drho, mass, mask) = (&p.x, &p.f, &p.de, &p.drho, &p.mass, &p.mask);
+            bad |= p.v[..n]
+                .par_chunks_mut(INTEGRATE_CHUNK)
+                .zip(p.e[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .zip(p.rho[..n].par_chunks_mut(INTEGRATE_CHUNK))
+                .enumerate()
+                .map(|(b, ((v, e), rho))| {
+                    let s = b * INTEGRATE_CHUNK;
+                    let m = v.len();
+                    let (f, de, drho) = (&f[s..s + m], &de[s..s + m], &drho[s..s + m]);
+                    let (mass, mask) = (&mass[s..s + m], &mask[s..s + m]);
+                    for i in 0..m {
+                        if mask[i] & g == 0 {
+                            continue;
+                        }
+                        if meso {
+                            v[i] += (dtf / mass[i]) * f[i];
+                        }
+                        e[i] += dtf * de[i];
+                        rho[i] += dtf * drho[i];
                     }
-                    if meso {
-                        *v += (dtf / m) * *f;
+                    let mut all = true;
+                    if check {
+                        let x = &x[s..s + m];
+                        for i in 0..m {
+                            all &= ok(x[i], v[i], rho[i], e[i]);
+                        }
                     }
-                    *e += dtf * de;
-                    *rho += dtf * drho;
-                });
+                    !all
+                })
+                .reduce(|| false, |a, b| a | b);
         }
+        Some(bad)
     }
 
     /// `fix dt/reset` at the end of a step.
@@ -827,22 +875,18 @@ impl Simulation {
         }
     }
 
-    /// Detects a non-finite state, or a particle more than two box lengths outside the box
-    /// (a runaway velocity), naming the first such particle.
-    fn check_blow_up(&self) -> Result<()> {
-        let p = &self.particles;
-        let n = p.n_local();
+    /// The blow-up scan's test of one particle: finite state, and within two box lengths of
+    /// the box. Branch-free (it runs every step and vectorises); the bounds of the axes beyond
+    /// `dim` are infinite; a NaN fails every comparison.
+    fn blow_up_test(&self) -> impl Fn(DVec3, DVec3, f64, f64) -> bool + Sync {
         let (lo, hi, dim) = (self.domain.lo, self.domain.hi, self.domain.dim);
         let far = 2.0 * self.domain.length();
-        // A branch-free scan (it runs every step and vectorises) says whether any particle is
-        // bad; the search that names the first one runs only then. The bounds of the axes
-        // beyond `dim` are infinite; a NaN fails every comparison.
         let (mut min, mut max) = (DVec3::NEG_INFINITY, DVec3::INFINITY);
         for a in 0..dim {
             min[a] = lo[a] - far[a];
             max[a] = hi[a] + far[a];
         }
-        let ok = |x: DVec3, v: DVec3, rho: f64, e: f64| {
+        move |x: DVec3, v: DVec3, rho: f64, e: f64| {
             let fin = |c: f64| c.abs() < f64::INFINITY;
             let inside = |a: usize| (x[a] >= min[a]) & (x[a] <= max[a]);
             fin(x.x)
@@ -856,20 +900,35 @@ impl Simulation {
                 & inside(0)
                 & inside(1)
                 & inside(2)
-        };
-        const CHUNK: usize = 2048;
-        let any_bad = p.x[..n]
-            .par_chunks(CHUNK)
-            .zip(p.v[..n].par_chunks(CHUNK))
-            .zip(p.rho[..n].par_chunks(CHUNK))
-            .zip(p.e[..n].par_chunks(CHUNK))
-            .any(|(((x, v), rho), e)| {
-                let mut all = true;
-                for k in 0..x.len().min(v.len()).min(rho.len()).min(e.len()) {
-                    all &= ok(x[k], v[k], rho[k], e[k]);
-                }
-                !all
-            });
+        }
+    }
+
+    /// Detects a non-finite state, or a particle more than two box lengths outside the box
+    /// (a runaway velocity), naming the first such particle. `scanned`: the result of the
+    /// scan when the integration already ran it ([`Simulation::final_integrate`]).
+    fn check_blow_up(&self, scanned: Option<bool>) -> Result<()> {
+        let p = &self.particles;
+        let n = p.n_local();
+        let (lo, hi, dim) = (self.domain.lo, self.domain.hi, self.domain.dim);
+        let far = 2.0 * self.domain.length();
+        // A branch-free scan says whether any particle is bad; the search that names the
+        // first one runs only then.
+        let any_bad = scanned.unwrap_or_else(|| {
+            let ok = self.blow_up_test();
+            const CHUNK: usize = 2048;
+            p.x[..n]
+                .par_chunks(CHUNK)
+                .zip(p.v[..n].par_chunks(CHUNK))
+                .zip(p.rho[..n].par_chunks(CHUNK))
+                .zip(p.e[..n].par_chunks(CHUNK))
+                .any(|(((x, v), rho), e)| {
+                    let mut all = true;
+                    for k in 0..x.len().min(v.len()).min(rho.len()).min(e.len()) {
+                        all &= ok(x[k], v[k], rho[k], e[k]);
+                    }
+                    !all
+                })
+        });
         if !any_bad {
             return Ok(());
         }
@@ -955,7 +1014,7 @@ impl Simulation {
             }
         }
         self.ready = false;
-        self.refresh_neighbors()?;
+        self.refresh_neighbors(None)?;
         self.halo.forward(&mut self.particles, Field::MassCv);
         if let Some(ff) = self.forcefield.as_ref() {
             // wetting: the rigid walls' geometry, once per run (walls do not move)
@@ -964,7 +1023,7 @@ impl Simulation {
         }
         self.compute_forces();
         self.post_force(hooks)?;
-        self.check_blow_up()?;
+        self.check_blow_up(None)?;
         if self.snapshot_every > 0 {
             self.snapshot();
         }
@@ -975,15 +1034,15 @@ impl Simulation {
     pub fn step(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
         let t0 = Instant::now();
         self.step += 1;
-        self.initial_integrate();
+        let stale = self.initial_integrate();
         self.timings.integrate += t0.elapsed().as_secs_f64();
-        self.refresh_neighbors()?;
+        self.refresh_neighbors(stale)?;
         self.compute_forces();
         let t1 = Instant::now();
         self.post_force(hooks)?;
-        self.final_integrate();
+        let scanned = self.final_integrate();
         self.time += self.dt;
-        self.check_blow_up()?;
+        self.check_blow_up(scanned)?;
         self.end_of_step_fixes();
         if self.snapshot_every > 0 && self.step.is_multiple_of(self.snapshot_every) {
             self.snapshot();
