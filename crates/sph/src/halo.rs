@@ -7,6 +7,7 @@
 use crate::domain::Domain;
 use crate::particles::{Field, Particles};
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// Creates and refreshes ghost particles.
 pub trait Halo: Send + Sync {
@@ -51,7 +52,18 @@ impl Halo for PeriodicHalo {
             }
             let (lo, hi, l) = (domain.lo[a], domain.hi[a], len[a]);
             let n_before = p.n_total();
-            for i in 0..n_before {
+            // Most particles are farther than the range from both faces and have no image:
+            // they are left out in parallel (in index order, whatever the thread count), and
+            // the serial loop below appends the images of the few others in the same order
+            // as a loop over all of them would.
+            let near: Vec<u32> = p.x[..n_before]
+                .par_iter()
+                .enumerate()
+                .filter(|(_, x)| x[a] + l < hi + range || x[a] - l >= lo - range)
+                .map(|(i, _)| i as u32)
+                .collect();
+            for i in near {
+                let i = i as usize;
                 let xi = p.x[i][a];
                 let (root, base) = if i < p.n_local() {
                     (i as u32, DVec3::ZERO)
