@@ -18,6 +18,10 @@ use crate::wall_geometry::{WallFrame, WallPoint};
 use glam::DVec3;
 use rayon::prelude::*;
 
+/// Active particles per piece of the per-interface pass's parallel loop (some 60 pieces at
+/// nx = 121, so that the threads share them evenly).
+const ACTIVE_PIECE: usize = 32;
+
 /// The contact-line force of the rigid-wall model on each owned particle (0 away from walls).
 #[derive(Clone, Debug, Default)]
 pub struct WallScratch {
@@ -34,9 +38,6 @@ pub struct WallScratch {
     /// and the same for the colour vectors (they are not computed every step).
     zeroed_gen: u64,
     colour_zeroed_gen: u64,
-    /// Stress, wall force and colour vector of each active particle, before they are put in
-    /// place.
-    out: Vec<(Sym3, DVec3, DVec3)>,
 }
 
 /// Read-only inputs of the per-particle function.
@@ -357,29 +358,47 @@ pub fn fused(
         p.colour[..n].par_iter_mut().for_each(|c| *c = DVec3::ZERO);
         ws.colour_zeroed_gen = gen;
     }
+    // The results go straight to their particles, in parallel: the active list ascends, so
+    // each piece of it owns the slots from its first particle to the next piece's first, and
+    // the outputs split into disjoint slices (a serial scatter of the ~1,900 results after a
+    // collect was a tenth of the phase on 2 threads).
     let s_ro = &*s;
-    ws.active
-        .par_iter()
-        .map_init(crate::fused::RowPairs::default, |rp, &i| {
-            let i = i as usize;
-            rp.fill(nt1, nl, s_ro, i);
-            let pairs = &rp.pairs;
-            particle(
-                &ctx,
-                i,
-                |a, b| table[a * nt1 + b].alpha,
-                |a, b| 1.0 / table[a * nt1 + b].inv_h,
-                || pairs.iter().copied(),
-            )
-        })
-        .collect_into_vec(&mut ws.out);
-    for (&i, &(st, wf, c)) in ws.active.iter().zip(&ws.out) {
-        let i = i as usize;
-        (stress[i], ws.force[i]) = (st, wf);
-        if colour {
-            p.colour[i] = c;
-        }
+    let mut pieces = Vec::with_capacity(ws.active.len().div_ceil(ACTIVE_PIECE));
+    let (mut st_rest, mut wf_rest, mut c_rest) =
+        (&mut stress[..n], &mut ws.force[..n], &mut p.colour[..n]);
+    let mut base = 0;
+    for ids in ws.active.chunks(ACTIVE_PIECE) {
+        let end = ids[ids.len() - 1] as usize + 1;
+        let (st, r) = std::mem::take(&mut st_rest).split_at_mut(end - base);
+        st_rest = r;
+        let (wf, r) = std::mem::take(&mut wf_rest).split_at_mut(end - base);
+        wf_rest = r;
+        let (c, r) = std::mem::take(&mut c_rest).split_at_mut(end - base);
+        c_rest = r;
+        pieces.push((base, ids, st, wf, c));
+        base = end;
     }
+    pieces.into_par_iter().for_each_init(
+        crate::fused::RowPairs::default,
+        |rp, (base, ids, st, wf, c)| {
+            for &i in ids {
+                let i = i as usize;
+                rp.fill(nt1, nl, s_ro, i);
+                let pairs = &rp.pairs;
+                let (si, fi, ci) = particle(
+                    &ctx,
+                    i,
+                    |a, b| table[a * nt1 + b].alpha,
+                    |a, b| 1.0 / table[a * nt1 + b].inv_h,
+                    || pairs.iter().copied(),
+                );
+                (st[i - base], wf[i - base]) = (si, fi);
+                if colour {
+                    c[i - base] = ci;
+                }
+            }
+        },
+    );
     to_ghosts(&mut stress, n, src);
     s.stress = stress;
     crate::fused::mark_stressed_sparse(s, n, &ws.active, src, gen);
