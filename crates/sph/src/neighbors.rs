@@ -283,10 +283,6 @@ pub struct NeighborList {
     /// Counts the rebuilds, so that a pass keeping a layout derived from the rows (the fused
     /// half rows) knows when to derive it again.
     pub generation: u64,
-    /// The build's cell grid and the positions in its order (one array per axis), kept so
-    /// that the next build reuses their storage.
-    grid: CellGrid,
-    sorted: [Vec<f64>; 3],
 }
 
 /// Particles per parallel work item when building lists.
@@ -322,8 +318,10 @@ impl NeighborList {
             self.neighbors.clear();
             return;
         }
-        let mut grid = std::mem::take(&mut self.grid);
-        grid.rebuild(domain, p, range);
+        // the grid and the sorted positions are built anew each time (kept between the
+        // builds they would add some 0.7 MB to the peak memory at nx = 121, for a gain too
+        // small to measure)
+        let grid = CellGrid::build(domain, p, range);
         let r2 = range * range;
         let dim = domain.dim;
         let x = &p.x;
@@ -331,10 +329,11 @@ impl NeighborList {
         // The positions in the grid's order, one array per axis: the distance tests of a run
         // of cells then read consecutive memory, without an index per candidate, and the
         // count vectorises. r² = dx² + dy² + dz² in this order, as `length_squared`.
-        let [mut ox, mut oy, mut oz] = std::mem::take(&mut self.sorted);
-        for s in [&mut ox, &mut oy, &mut oz] {
-            s.resize(items.len(), 0.0);
-        }
+        let (mut ox, mut oy, mut oz) = (
+            vec![0.0; items.len()],
+            vec![0.0; items.len()],
+            vec![0.0; items.len()],
+        );
         ox.par_iter_mut()
             .zip(oy.par_iter_mut())
             .zip(oz.par_iter_mut())
@@ -395,8 +394,6 @@ impl NeighborList {
                 k += w;
             }
         });
-        self.sorted = [ox, oy, oz];
-        self.grid = grid;
     }
 
     /// Neighbours of owned particle `i`.

@@ -192,35 +192,34 @@ impl Particles {
         self.wall.push(self.wall[src]);
     }
 
-    /// Reorders the owned particles: new index `k` holds old index `perm[k]`.
-    /// Ghosts must have been dropped.
-    pub fn permute(&mut self, perm: &[usize]) {
+    /// Reorders the owned particles: new index `k` holds old index `perm[k]`, with room for
+    /// `room` ghosts after them in every array (so that the halo's next ghosts do not copy
+    /// each array into a larger one). Ghosts must have been dropped.
+    pub fn permute(&mut self, perm: &[usize], room: usize) {
         assert_eq!(self.n_ghost(), 0);
         assert_eq!(perm.len(), self.n_local);
         // one field at a time (one extra copy held at once), each gathered in parallel
-        fn apply<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[usize]) {
-            // the new array keeps the old one's capacity, which has room for the ghosts the
-            // halo appends next: an array of exactly n would be copied again by the first push
-            let mut out = Vec::with_capacity(v.capacity());
+        fn apply<T: Copy + Send + Sync>(v: &mut Vec<T>, perm: &[usize], room: usize) {
+            let mut out = Vec::with_capacity(perm.len() + room);
             out.par_extend(perm.par_iter().map(|&k| v[k]));
             *v = out;
         }
-        apply(&mut self.x, perm);
-        apply(&mut self.v, perm);
-        apply(&mut self.vest, perm);
-        apply(&mut self.f, perm);
-        apply(&mut self.colour, perm);
-        apply(&mut self.rho, perm);
-        apply(&mut self.drho, perm);
-        apply(&mut self.e, perm);
-        apply(&mut self.de, perm);
-        apply(&mut self.cv, perm);
-        apply(&mut self.mass, perm);
-        apply(&mut self.kind, perm);
-        apply(&mut self.id, perm);
-        apply(&mut self.mask, perm);
-        apply(&mut self.image, perm);
-        apply(&mut self.wall, perm);
+        apply(&mut self.x, perm, room);
+        apply(&mut self.v, perm, room);
+        apply(&mut self.vest, perm, room);
+        apply(&mut self.f, perm, room);
+        apply(&mut self.colour, perm, room);
+        apply(&mut self.rho, perm, room);
+        apply(&mut self.drho, perm, room);
+        apply(&mut self.e, perm, room);
+        apply(&mut self.de, perm, room);
+        apply(&mut self.cv, perm, room);
+        apply(&mut self.mass, perm, room);
+        apply(&mut self.kind, perm, room);
+        apply(&mut self.id, perm, room);
+        apply(&mut self.mask, perm, room);
+        apply(&mut self.image, perm, room);
+        apply(&mut self.wall, perm, room);
     }
 
     /// Removes the owned particles for which `remove(i)` is true (ghosts must have been dropped).

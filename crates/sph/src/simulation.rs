@@ -173,8 +173,6 @@ pub struct Simulation {
     scratch: Scratch,
     fused: Option<Vec<FusedPair>>,
     fscratch: FusedScratch,
-    /// The cell grid of the sort by cell, kept so that each rebuild reuses its storage.
-    sort_grid: CellGrid,
     buf: Vec<f64>,
     last_good: Option<Snapshot>,
     next_id: u64,
@@ -229,7 +227,6 @@ impl Simulation {
             scratch: Scratch::default(),
             fused: None,
             fscratch: FusedScratch::default(),
-            sort_grid: CellGrid::default(),
             buf: Vec::new(),
             last_good: None,
             next_id: 1,
@@ -402,11 +399,13 @@ impl Simulation {
             // The grid's counting sort lists the particles cell after cell, each cell's in
             // index order: the order of the keys (cell, index), which are distinct, so it is
             // the same whatever the thread count, without a separate sort of the keys.
-            self.sort_grid.rebuild(&self.domain, &self.particles, range);
-            let items = self.sort_grid.items();
+            let grid = CellGrid::build(&self.domain, &self.particles, range);
+            let items = grid.items();
             if items.iter().enumerate().any(|(k, &i)| k != i as usize) {
                 let perm: Vec<usize> = items.iter().map(|&i| i as usize).collect();
-                self.particles.permute(&perm);
+                // room for the ghosts of the last build and an eighth more
+                let g = self.halo.sources().len();
+                self.particles.permute(&perm, g + g / 8 + 64);
             }
         }
         if rc > 0.0 {
