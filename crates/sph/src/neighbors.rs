@@ -30,11 +30,6 @@ impl CellGrid {
         Self::of_points(domain, &p.x, range)
     }
 
-    /// [`CellGrid::build`] into this grid, reusing its arrays.
-    pub fn rebuild(&mut self, domain: &Domain, p: &Particles, range: f64) {
-        self.rebin(domain, &p.x, range);
-    }
-
     /// Bins the points `x` (any set, e.g. one type's particles with their periodic images)
     /// into cells of edge ≥ `range`, covering the box grown by `range` on each side and every
     /// point.
@@ -44,8 +39,7 @@ impl CellGrid {
         grid
     }
 
-    /// [`CellGrid::of_points`] into this grid, reusing its arrays (a grid rebuilt at every
-    /// list rebuild then allocates, and touches fresh pages, only when it grows).
+    /// [`CellGrid::of_points`] into this grid, reusing its arrays.
     pub fn rebin(&mut self, domain: &Domain, x: &[DVec3], range: f64) {
         let mut lo = domain.lo;
         let mut hi = domain.hi;
