@@ -33,22 +33,25 @@ impl PhaseCompression {
     }
 }
 
-/// Per fluid type with a Tait equation of state (rigid walls left out), the mean and largest
-/// relative density deviation from ρ₀, in type order. Empty without a force field.
-pub fn phase_compression(sim: &Simulation) -> Vec<PhaseCompression> {
+/// The types that are not rigid walls and have a Tait equation of state, with it, in type
+/// order. None without a force field.
+fn fluid_types(sim: &Simulation) -> Vec<(u32, crate::forcefield::TaitType)> {
     let Some(ff) = sim.forcefield.as_ref() else {
         return Vec::new();
     };
-    let p = &sim.particles;
     let rigid = ff.rigid_types();
+    (1..=ff.ntypes() as u32)
+        .filter(|&k| !rigid.get(k as usize).copied().unwrap_or(false))
+        .filter_map(|k| ff.tait_type(k).map(|eos| (k, eos)))
+        .collect()
+}
+
+/// Per fluid type with a Tait equation of state (rigid walls left out), the mean and largest
+/// relative density deviation from ρ₀, in type order. Empty without a force field.
+pub fn phase_compression(sim: &Simulation) -> Vec<PhaseCompression> {
+    let p = &sim.particles;
     let mut out = Vec::new();
-    for kind in 1..=ff.ntypes() as u32 {
-        if rigid.get(kind as usize).copied().unwrap_or(false) {
-            continue;
-        }
-        let Some(eos) = ff.tait_type(kind) else {
-            continue;
-        };
+    for (kind, eos) in fluid_types(sim) {
         let (mut sum, mut max_abs, mut count) = (0.0, 0.0f64, 0usize);
         for i in (0..p.n_local()).filter(|&i| p.kind[i] == kind) {
             let d = p.rho[i] / eos.rho0 - 1.0;
@@ -106,26 +109,15 @@ impl InterfaceTension {
 /// pressure the interface layer is under net tension and its particles clump (the tensile
 /// instability): the lecture's case at nx = 241 with c = 10 (largest |c| 128, ratio 1.28;
 /// u_max 0.8, gas density at the contact line 0.90), where nx = 121 (ratio 0.64) is fine
-/// (docs/wetting.md §5). Types
-/// without a background pressure (p_b = 1, `sph/taitwater`) are left out: the check does not
-/// apply to them.
+/// (docs/wetting.md §5). Types without a background pressure (p_b = 1, `sph/taitwater`) are
+/// left out: the check does not apply to them.
 pub fn interface_tension(sim: &Simulation) -> Vec<InterfaceTension> {
-    let Some(ff) = sim.forcefield.as_ref() else {
-        return Vec::new();
-    };
-    if !ff.has_colour() {
+    if !sim.forcefield.as_ref().is_some_and(|ff| ff.has_colour()) {
         return Vec::new();
     }
     let p = &sim.particles;
-    let rigid = ff.rigid_types();
     let mut out = Vec::new();
-    for kind in 1..=ff.ntypes() as u32 {
-        if rigid.get(kind as usize).copied().unwrap_or(false) {
-            continue;
-        }
-        let Some(eos) = ff.tait_type(kind) else {
-            continue;
-        };
+    for (kind, eos) in fluid_types(sim) {
         let background = eos.rho0 * eos.c0 * eos.c0 / eos.gamma * (1.0 - eos.pb);
         if background.is_nan() || background <= 0.0 {
             continue;

@@ -37,28 +37,34 @@ fn angle(nx: usize, case: &WettingCase, t_end: f64) -> (f64, f64) {
     (acc.iter().sum::<f64>() / acc.len() as f64, umax)
 }
 
-/// The circle fit and the cap height and width of the droplet (type 2) on the bottom wall
-/// (type 3, surface at `ylo`).
-fn measure(sim: &Simulation, nx: usize, ylo: f64) -> ContactAngle {
+/// The particles' x and y, and the measuring parameters for the droplet (type 2) on the
+/// bottom wall (type 3, surface at `ylo`).
+fn droplet_on_wall(
+    sim: &Simulation,
+    nx: usize,
+    ylo: f64,
+) -> (Vec<f64>, Vec<f64>, ContactAngleParams<u32>) {
     let p = &sim.particles;
     let m = p.n_local();
     let xs: Vec<f64> = p.x[..m].iter().map(|x| x.x).collect();
     let ys: Vec<f64> = p.x[..m].iter().map(|x| x.y).collect();
     let mut params = ContactAngleParams::new(2u32, 1.0 / nx as f64, WallSurface::Height(ylo));
     params.wall_type = Some(3);
-    contact_angle(&xs, &ys, &p.kind[..m], &params).unwrap()
+    (xs, ys, params)
 }
 
-/// The Young–Laplace profile fit (capillary length `ell`) of the droplet (type 2) on the
-/// bottom wall (type 3, surface at `ylo`).
+/// The circle fit and the cap height and width of the droplet.
+fn measure(sim: &Simulation, nx: usize, ylo: f64) -> ContactAngle {
+    let (xs, ys, params) = droplet_on_wall(sim, nx, ylo);
+    let kinds = &sim.particles.kind[..xs.len()];
+    contact_angle(&xs, &ys, kinds, &params).unwrap()
+}
+
+/// The Young–Laplace profile fit (capillary length `ell`) of the droplet.
 fn profile_fit(sim: &Simulation, nx: usize, ylo: f64, ell: f64) -> ProfileFit {
-    let p = &sim.particles;
-    let m = p.n_local();
-    let xs: Vec<f64> = p.x[..m].iter().map(|x| x.x).collect();
-    let ys: Vec<f64> = p.x[..m].iter().map(|x| x.y).collect();
-    let mut params = ContactAngleParams::new(2u32, 1.0 / nx as f64, WallSurface::Height(ylo));
-    params.wall_type = Some(3);
-    fit_droplet_profile(&xs, &ys, &p.kind[..m], &params, ell).unwrap()
+    let (xs, ys, params) = droplet_on_wall(sim, nx, ylo);
+    let kinds = &sim.particles.kind[..xs.len()];
+    fit_droplet_profile(&xs, &ys, kinds, &params, ell).unwrap()
 }
 
 fn tensions(gd: f64, gw: f64, dw: f64) -> WettingCase {

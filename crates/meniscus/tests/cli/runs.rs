@@ -381,19 +381,19 @@ fn list_commands_help_and_version() {
     assert_eq!(o.status.code(), Some(1));
 }
 
-/// Runs the lecture's droplet.lmp (case 2, nx = 40, no images) with the droplet's and the
-/// gas's sound speed set to `c`, and returns what the program printed.
-fn lecture_case2_with_sound_speed(c: f64) -> String {
-    let run = lecture_scripts(&format!("compression_c{c}"), |f, text| {
-        if f != "common.lmp" {
-            return text;
-        }
-        for v in ["c_g", "c_d"] {
-            let line = format!("variable      {v} equal 10.0\n");
-            assert!(text.contains(&line), "common.lmp's {v} line changed");
-        }
-        text.replace("equal 10.0\n", &format!("equal {c}\n"))
-    });
+/// Runs the lecture's droplet.lmp (case 2, no images) at `nx` with common.lmp edited by
+/// `edit`, and returns what the program printed.
+fn lecture_case2(name: &str, nx: u32, edit: impl Fn(String) -> String) -> String {
+    let run = lecture_scripts(
+        name,
+        |f, text| {
+            if f == "common.lmp" {
+                edit(text)
+            } else {
+                text
+            }
+        },
+    );
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
         .current_dir(&run.dir)
         .args([
@@ -406,16 +406,36 @@ fn lecture_case2_with_sound_speed(c: f64) -> String {
             "dname",
             "out",
         ])
-        .args(["-var", "nx", "40", "-var", "image", "none", "-log", "none"])
+        .args([
+            "-var",
+            "nx",
+            &nx.to_string(),
+            "-var",
+            "image",
+            "none",
+            "-log",
+            "none",
+        ])
         .output()
         .unwrap();
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(
-        o.status.success(),
-        "{out}\n{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{out}\n{err}");
     out
+}
+
+/// common.lmp with the gas's and the droplet's sound speed set to `c`.
+fn with_sound_speed(text: String, c: f64) -> String {
+    for v in ["c_g", "c_d"] {
+        let line = format!("variable      {v} equal 10.0\n");
+        assert!(text.contains(&line), "common.lmp's {v} line changed");
+    }
+    text.replace("equal 10.0\n", &format!("equal {c}\n"))
+}
+
+/// Case 2 at nx = 40 with sound speed `c`, run to the end.
+fn lecture_case2_with_sound_speed(c: f64) -> String {
+    lecture_case2(&format!("compression_c{c}"), 40, |t| with_sound_speed(t, c))
 }
 
 /// The weakly compressible check after a run. Law: under a fixed pressure (here the
@@ -446,49 +466,14 @@ fn compressed_droplet_warns_with_the_sound_speed_that_fixes_it() {
     assert!((14.0..22.0).contains(&suggested), "{w}");
 }
 
-/// Runs the lecture's droplet.lmp (case 2) at `nx` for zero steps (t_end = 0: the set-up,
-/// whose colour pass the tension check reads) with sound speed `c`; returns the output.
+/// Case 2 at `nx` with sound speed `c` for zero steps (t_end = 0: the set-up, whose colour
+/// pass the tension check reads).
 fn lecture_setup_only(nx: u32, c: f64) -> String {
-    let run = lecture_scripts(&format!("tension_nx{nx}_c{c}"), |f, text| {
-        if f != "common.lmp" {
-            return text;
-        }
+    lecture_case2(&format!("tension_nx{nx}_c{c}"), nx, |text| {
         let t_end = "variable      t_end equal 0.5\n";
         assert!(text.contains(t_end), "common.lmp's t_end line changed");
-        text.replace(t_end, "variable      t_end equal 0\n")
-            .replace("equal 10.0\n", &format!("equal {c}\n"))
-    });
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
-        .current_dir(&run.dir)
-        .args([
-            "-in",
-            "droplet.lmp",
-            "-var",
-            "icase",
-            "2",
-            "-var",
-            "dname",
-            "out",
-        ])
-        .args([
-            "-var",
-            "nx",
-            &nx.to_string(),
-            "-var",
-            "image",
-            "none",
-            "-log",
-            "none",
-        ])
-        .output()
-        .unwrap();
-    let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(
-        o.status.success(),
-        "{out}\n{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    out
+        with_sound_speed(text.replace(t_end, "variable      t_end equal 0\n"), c)
+    })
 }
 
 /// The tensile check at set-up. Law: the surface stress of an interface particle scales as
