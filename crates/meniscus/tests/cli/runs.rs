@@ -52,6 +52,39 @@ fn lecture_scripts(name: &str, edit: impl Fn(&str, String) -> String) -> Run {
     run
 }
 
+/// Runs the lecture's droplet.lmp, case 2, at `nx` without images, on the scripts as `edit`
+/// changes them (file name, text), with `extra` arguments; checks that it succeeded and
+/// returns the run (its folder holds the outputs under `out/`) and what it printed.
+fn run_lecture_case2(
+    name: &str,
+    nx: u32,
+    edit: impl Fn(&str, String) -> String,
+    extra: &[&str],
+) -> (Run, String) {
+    let run = lecture_scripts(name, edit);
+    let nx = nx.to_string();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
+        .current_dir(&run.dir)
+        .args([
+            "-in",
+            "droplet.lmp",
+            "-var",
+            "icase",
+            "2",
+            "-var",
+            "dname",
+            "out",
+        ])
+        .args(["-var", "nx", &nx, "-var", "image", "none", "-log", "none"])
+        .args(extra)
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{out}\n{err}");
+    (run, out)
+}
+
 #[test]
 fn lecture_contact_angle_at_tiny_resolution() {
     let run = lecture_scripts("contact_angle", |_, text| text);
@@ -123,7 +156,7 @@ fn lecture_contact_angle_at_tiny_resolution() {
 /// the 14° by which a script that ignored the contact-angle line would miss.
 #[test]
 fn angle_input_through_the_lecture_script() {
-    let run = lecture_scripts("contact_angle_input", |f, mut text| {
+    let edit = |f: &str, mut text: String| {
         if f == "droplet.lmp" {
             let style = "sph/taitwater/multiphase sph/surfacetension\n";
             assert!(
@@ -147,37 +180,8 @@ fn angle_input_through_the_lecture_script() {
             );
         }
         text
-    });
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
-        .current_dir(&run.dir)
-        .args([
-            "-in",
-            "droplet.lmp",
-            "-var",
-            "icase",
-            "2",
-            "-var",
-            "dname",
-            "out",
-            "-var",
-            "nx",
-            "40",
-            "-var",
-            "image",
-            "none",
-            "-log",
-            "none",
-            "--threads",
-            "2",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "{}\n{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
+    };
+    let (run, _) = run_lecture_case2("contact_angle_input", 40, edit, &["--threads", "2"]);
     let text = std::fs::read_to_string(run.dir.join("out/angle-run.dat")).unwrap();
     let fit: Vec<f64> = text
         .lines()
@@ -381,47 +385,10 @@ fn list_commands_help_and_version() {
     assert_eq!(o.status.code(), Some(1));
 }
 
-/// Runs the lecture's droplet.lmp (case 2, no images) at `nx` with common.lmp edited by
-/// `edit`, and returns what the program printed.
+/// Case 2 at `nx` with common.lmp edited by `edit`: what the program printed.
 fn lecture_case2(name: &str, nx: u32, edit: impl Fn(String) -> String) -> String {
-    let run = lecture_scripts(
-        name,
-        |f, text| {
-            if f == "common.lmp" {
-                edit(text)
-            } else {
-                text
-            }
-        },
-    );
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_meniscus"))
-        .current_dir(&run.dir)
-        .args([
-            "-in",
-            "droplet.lmp",
-            "-var",
-            "icase",
-            "2",
-            "-var",
-            "dname",
-            "out",
-        ])
-        .args([
-            "-var",
-            "nx",
-            &nx.to_string(),
-            "-var",
-            "image",
-            "none",
-            "-log",
-            "none",
-        ])
-        .output()
-        .unwrap();
-    let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "{out}\n{err}");
-    out
+    let edit = |f: &str, text: String| if f == "common.lmp" { edit(text) } else { text };
+    run_lecture_case2(name, nx, edit, &[]).1
 }
 
 /// common.lmp with the gas's and the droplet's sound speed set to `c`.
