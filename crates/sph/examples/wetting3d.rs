@@ -81,7 +81,15 @@ fn main() {
                 hold_wall_density: false,
                 ..StressForm::CORRECTED
             }),
-        f => panic!("unknown form {f} (corr|summed)"),
+        "mirror" => sim
+            .forcefield
+            .as_mut()
+            .unwrap()
+            .set_stress_form(StressForm {
+                mirror_wall_pressure: true,
+                ..StressForm::CORRECTED
+            }),
+        f => panic!("unknown form {f} (corr|summed|mirror)"),
     }
     let dx = 1.0 / nx as f64;
     let n_steps = (t_end / sim.dt).round() as u64;

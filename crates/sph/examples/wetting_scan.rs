@@ -87,6 +87,7 @@ fn main() {
         rigid_walls,
         hold_wall_density: false,
         wall_geometry: rigid_walls,
+        mirror_wall_pressure: false,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -95,6 +96,10 @@ fn main() {
         "summed" => Some(custom(true, true, true)),
         "nearest" => Some(StressForm {
             wall_geometry: false,
+            ..StressForm::CORRECTED
+        }),
+        "mirror" => Some(StressForm {
+            mirror_wall_pressure: true,
             ..StressForm::CORRECTED
         }),
         "corr" | "ref" => None,

@@ -236,6 +236,10 @@ pub struct PairEntry {
     pub surface_h: f64,
     /// Surface-tension cutoff as given by `pair_coeff` (0 = none).
     pub surface_coeff_h: f64,
+    /// Which side of the pair is a rigid wall that mirrors the fluid's density and pressure
+    /// in the `sph/taitwater/multiphase` term ([`StressForm::mirror_wall_pressure`]): 0 none,
+    /// 1 the second type (J), 2 the first (I).
+    pub mirror: u8,
     /// `sph/taitwater`: α, h.
     pub tait: Option<(f64, f64)>,
     /// `sph/taitwater/morris`: μ, h.
@@ -601,6 +605,7 @@ impl ForceField {
                 eta: e.multiphase.map(|m| m.0),
                 surface: e.surface_h > 0.0,
                 heat: e.heat_mp.map(|(k, _, c)| (k, c)),
+                mirror: e.mirror,
             });
         }
         Some(out)
@@ -658,6 +663,12 @@ impl ForceField {
                     0.0
                 } else {
                     e.surface_coeff_h
+                };
+                let mirror = drop_walls && self.stress_form.mirror_wall_pressure;
+                e.mirror = match (self.rigid[a], self.rigid[b]) {
+                    (false, true) if mirror && a > 0 => 1,
+                    (true, false) if mirror && b > 0 => 2,
+                    _ => 0,
                 };
             }
         }
@@ -972,14 +983,20 @@ impl ForceField {
             };
             if let Some((eta, h)) = e.multiphase {
                 if r < h {
-                    let vol_j = m_j / rho_j;
+                    // a mirroring wall takes the fluid particle's ρ and p
+                    let (rho_a, p_a, rho_b, p_b) = match e.mirror {
+                        1 => (rho_i, s.mp[i], rho_i, s.mp[i]),
+                        2 => (rho_j, s.mp[j], rho_j, s.mp[j]),
+                        _ => (rho_i, s.mp[i], rho_j, s.mp[j]),
+                    };
+                    let (vol_a, vol_b) = (m_i / rho_a, m_j / rho_b);
                     let fk = quintic_f(h);
                     fi += multiphase::pair_force(
-                        vol_i * vol_i + vol_j * vol_j,
-                        rho_i,
-                        rho_j,
-                        s.mp[i],
-                        s.mp[j],
+                        vol_a * vol_a + vol_b * vol_b,
+                        rho_a,
+                        rho_b,
+                        p_a,
+                        p_b,
                         eta,
                         fk,
                         d,

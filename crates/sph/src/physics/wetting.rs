@@ -96,6 +96,11 @@ pub struct StressForm {
     /// particles (the unit wall colour gradient, the nearest particle along it less half a
     /// spacing; right for particle rows parallel to the surface) (false).
     pub wall_geometry: bool,
+    /// With `rigid_walls`: in the pressure and viscous term of a fluid–wall pair the wall
+    /// particle takes the fluid particle's density and pressure (a mirror image of the fluid),
+    /// so that the wall pushes each fluid particle with that particle's own pressure (true),
+    /// or the wall particle's own density and pressure (false, the reference).
+    pub mirror_wall_pressure: bool,
 }
 
 impl StressForm {
@@ -106,6 +111,7 @@ impl StressForm {
         rigid_walls: false,
         hold_wall_density: false,
         wall_geometry: false,
+        mirror_wall_pressure: false,
     };
     /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
@@ -114,6 +120,7 @@ impl StressForm {
         rigid_walls: true,
         hold_wall_density: true,
         wall_geometry: true,
+        mirror_wall_pressure: false,
     };
 }
 
