@@ -236,7 +236,7 @@ pub struct PairEntry {
     pub surface_h: f64,
     /// Surface-tension cutoff as given by `pair_coeff` (0 = none).
     pub surface_coeff_h: f64,
-    /// Which side of the pair is a rigid wall that mirrors the fluid's density and pressure
+    /// Which side of the pair is a rigid wall that pushes with the fluid's own pressure
     /// in the `sph/taitwater/multiphase` term ([`StressForm::mirror_wall_pressure`]): 0 none,
     /// 1 the second type (J), 2 the first (I).
     pub mirror: u8,
@@ -983,18 +983,18 @@ impl ForceField {
             };
             if let Some((eta, h)) = e.multiphase {
                 if r < h {
-                    // a mirroring wall takes the fluid particle's ρ and p
-                    let (rho_a, p_a, rho_b, p_b) = match e.mirror {
-                        1 => (rho_i, s.mp[i], rho_i, s.mp[i]),
-                        2 => (rho_j, s.mp[j], rho_j, s.mp[j]),
-                        _ => (rho_i, s.mp[i], rho_j, s.mp[j]),
+                    let vol_j = m_j / rho_j;
+                    // wetting: a mirroring wall pushes with the fluid particle's pressure
+                    let (p_a, p_b) = match e.mirror {
+                        1 => (s.mp[i], s.mp[i]),
+                        2 => (s.mp[j], s.mp[j]),
+                        _ => (s.mp[i], s.mp[j]),
                     };
-                    let (vol_a, vol_b) = (m_i / rho_a, m_j / rho_b);
                     let fk = quintic_f(h);
                     fi += multiphase::pair_force(
-                        vol_a * vol_a + vol_b * vol_b,
-                        rho_a,
-                        rho_b,
+                        vol_i * vol_i + vol_j * vol_j,
+                        rho_i,
+                        rho_j,
                         p_a,
                         p_b,
                         eta,

@@ -40,7 +40,7 @@ pub struct FusedPair {
     pub surface: bool,
     /// Conduction k and clamp, if present.
     pub heat: Option<(f64, Option<Clamp>)>,
-    /// Which side mirrors the other's ρ and p in the multiphase term (see
+    /// Which side pushes with the other's pressure in the multiphase term (see
     /// [`crate::forcefield::PairEntry::mirror`]).
     pub mirror: u8,
 }
@@ -947,20 +947,13 @@ fn force_band<const HEAT: bool>(
             if let Some(eta) = pe.eta {
                 // (V_i² + V_j²)[−p̃ F r_ij + η F ṽ_ij], p̃ = (ρ_j p_i + ρ_i p_j)/(ρ_i + ρ_j)
                 let rho_j = c.rho[j];
-                let (vol2, p_tilde) = if pe.mirror == 0 {
-                    let p_tilde = (rho_j * p_i + rho_i * c.press[j]) / (rho_i + rho_j);
-                    (vol_i2 + vol_j2, p_tilde)
-                } else {
-                    // wetting: a rigid wall takes the fluid particle's ρ and p (mirror image)
-                    let (rho_f, p_f) = if pe.mirror == 1 {
-                        (rho_i, p_i)
-                    } else {
-                        (rho_j, c.press[j])
-                    };
-                    let (vi_, vj_) = (c.mass[i] / rho_f, c.mass[j] / rho_f);
-                    (vi_ * vi_ + vj_ * vj_, p_f)
+                let p_tilde = match pe.mirror {
+                    0 => (rho_j * p_i + rho_i * c.press[j]) / (rho_i + rho_j),
+                    // wetting: a mirroring wall pushes with the fluid particle's pressure
+                    1 => p_i,
+                    _ => c.press[j],
                 };
-                f = (vol2 * fk) * (eta * (vi - c.vest[j]) - p_tilde * d);
+                f = ((vol_i2 + vol_j2) * fk) * (eta * (vi - c.vest[j]) - p_tilde * d);
             }
             if pe.surface {
                 // (V_i² Π_i + V_j² Π_j)·∇_i W_ij, ∇_i W_ij = F r_ij; Π is zero for

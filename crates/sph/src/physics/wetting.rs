@@ -52,6 +52,12 @@
 //! 3. *Density.* Wall particles keep their type's ρ₀ instead of the kernel sum (through which
 //!    every disturbance of the fluid next to the wall became a wall pressure gradient, i.e.
 //!    a force along the wall).
+//! 4. *Pressure.* In the pressure term of a fluid–wall pair the wall pushes with the fluid
+//!    particle's own pressure, `p̃_ij := p_i` (a mirror image of the fluid), instead of the
+//!    density-weighted mean with its own, which with ρ₀ held is always the ambient p(ρ₀): a
+//!    droplet's base, at p(ρ₀) plus the Laplace pressure, was held up by only half of the
+//!    latter, so the droplet sank onto the wall and spread (3-D, where the Laplace pressure
+//!    is twice the 2-D one: 3° below Young at 90°, nx = 30).
 //!
 //! The wall normal `n_w` and the distance d come from the wall's geometry, computed once per
 //! run from its particles ([`crate::wall_geometry`]: the level ½ of the wall's volume
@@ -59,7 +65,8 @@
 //! (walls cut from a lattice at an angle, curved walls); [`StressForm::wall_geometry`] false
 //! takes them from the nearest wall particles instead (right for rows parallel to the surface).
 //!
-//! The three are switched together by [`StressForm::rigid_walls`] / `hold_wall_density`.
+//! The four are switched together by [`StressForm::rigid_walls`] / `hold_wall_density` /
+//! `mirror_wall_pressure`.
 //!
 //! # The contact angle as an input (`sph/contactangle`)
 //!
@@ -96,10 +103,14 @@ pub struct StressForm {
     /// particles (the unit wall colour gradient, the nearest particle along it less half a
     /// spacing; right for particle rows parallel to the surface) (false).
     pub wall_geometry: bool,
-    /// With `rigid_walls`: in the pressure and viscous term of a fluid–wall pair the wall
-    /// particle takes the fluid particle's density and pressure (a mirror image of the fluid),
-    /// so that the wall pushes each fluid particle with that particle's own pressure (true),
-    /// or the wall particle's own density and pressure (false, the reference).
+    /// With `rigid_walls`: in the pressure term of a fluid–wall pair the inter-particle
+    /// pressure is the fluid particle's own, `p̃ = p_i`, as if the wall were the fluid's mirror
+    /// image, so that the wall holds up whatever pressure the fluid has next to it (true);
+    /// or the density-weighted mean `(ρ_w p_i + ρ_i p_w)/(ρ_i + ρ_w)` with the wall's own
+    /// pressure (false, the reference). With the wall density held at ρ₀ the wall's own
+    /// pressure is the ambient p(ρ₀), so a droplet's base, whose pressure is p(ρ₀) plus the
+    /// Laplace pressure, would be held up by only about half of the latter: it sinks and
+    /// spreads (docs/wetting.md §5.4).
     pub mirror_wall_pressure: bool,
 }
 
@@ -120,7 +131,7 @@ impl StressForm {
         rigid_walls: true,
         hold_wall_density: true,
         wall_geometry: true,
-        mirror_wall_pressure: false,
+        mirror_wall_pressure: true,
     };
 }
 
