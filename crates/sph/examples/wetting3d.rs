@@ -8,9 +8,9 @@
 //! (lateral side of the periodic box),
 //! `c=10|auto` (sound speed; auto: Morris's condition on the Laplace pressure 2α/R of the
 //! equilibrium cap, density within `delta=0.02`, never below 10), `samples=20`,
-//! `form=corr|summed|held` (the corrected model, default; or with the wall density summed
-//! instead of held at ρ₀; or with the wall pushing with its own held pressure instead of the
-//! fluid's, `StressForm::mirror_wall_pressure`), `pbg=P` (the pressure at ρ₀ instead of the lecture's ρc²).
+//! `form=corr|summed|mirror` (the corrected model, default; or with the wall density summed
+//! instead of held at ρ₀; or with the wall pushing with the fluid's own pressure instead of
+//! its own, `StressForm::mirror_wall_pressure`), `pbg=P` (the pressure at ρ₀ instead of the lecture's ρc²).
 //! Prints at each sample the angle from the sphere fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, the lowest fluid density and where the fastest particle is; at the end
 //! the means over the second half of the run, the drift of the fit angle over that window and
@@ -82,15 +82,15 @@ fn main() {
                 hold_wall_density: false,
                 ..StressForm::CORRECTED
             }),
-        "held" => sim
+        "mirror" => sim
             .forcefield
             .as_mut()
             .unwrap()
             .set_stress_form(StressForm {
-                mirror_wall_pressure: false,
+                mirror_wall_pressure: true,
                 ..StressForm::CORRECTED
             }),
-        f => panic!("unknown form {f} (corr|summed|held)"),
+        f => panic!("unknown form {f} (corr|summed|mirror)"),
     }
     let dx = 1.0 / nx as f64;
     let n_steps = (t_end / sim.dt).round() as u64;

@@ -555,4 +555,3 @@ pub fn hold_wall_density(ff: &ForceField, p: &mut Particles, ws: &mut WallScratc
         p.rho[i as usize] = rho0;
     }
 }
-

@@ -253,12 +253,19 @@ fn reference_keyword_keeps_the_reference_miss() {
 }
 
 /// The corrected stress, the rigid-wall terms and the held wall density give the same
-/// trajectory in the fused and in the general passes.
+/// trajectory in the fused and in the general passes, with and without the mirrored wall
+/// pressure.
 #[test]
 fn corrected_wetting_fused_matches_general() {
-    let run = |fused: bool| {
+    // also with the option `mirror_wall_pressure`, which both paths implement
+    let run = |fused: bool, mirror: bool| {
         let (mut sim, _) = cases::wetting(30, &tensions(1.0, 1.0, 0.5));
         sim.fused_enabled = fused;
+        let ff = sim.forcefield.as_mut().unwrap();
+        ff.set_stress_form(StressForm {
+            mirror_wall_pressure: mirror,
+            ..ff.stress_form()
+        });
         sim.run(60, &mut NoHooks).unwrap();
         let p = &sim.particles;
         let mut v: Vec<(u64, DVec3, f64)> = (0..p.n_local())
@@ -267,14 +274,27 @@ fn corrected_wetting_fused_matches_general() {
         v.sort_by_key(|t| t.0);
         v
     };
-    let (a, b) = (run(true), run(false));
-    let mut worst: f64 = 0.0;
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!(x.0, y.0);
-        worst = worst.max((x.1 - y.1).length()).max((x.2 - y.2).abs());
+    let largest = |a: &[(u64, DVec3, f64)], b: &[(u64, DVec3, f64)]| {
+        let mut worst: f64 = 0.0;
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(x.0, y.0);
+            worst = worst.max((x.1 - y.1).length()).max((x.2 - y.2).abs());
+        }
+        worst
+    };
+    let runs: Vec<_> = [false, true]
+        .into_iter()
+        .map(|mirror| (run(true, mirror), run(false, mirror)))
+        .collect();
+    for (mirror, (a, b)) in [false, true].iter().zip(&runs) {
+        let worst = largest(a, b);
+        println!("fused vs general (wetting, mirror {mirror}): largest difference {worst:.2e}");
+        assert!(worst < 1e-9);
     }
-    println!("fused vs general (wetting): largest difference {worst:.2e}");
-    assert!(worst < 1e-9);
+    // the option changes the result (in both paths alike)
+    let moved = largest(&runs[0].0, &runs[1].0);
+    println!("mirrored wall pressure moves the state by {moved:.2e}");
+    assert!(moved > 1e-6);
 }
 
 /// `sph/contactangle` sets the wall tensions from θ in any order of the pair_coeff lines, and

@@ -24,12 +24,19 @@ use common::each_late_sample;
 use meniscus_analysis::contact_angle::{ContactAngleParams, WallSurface};
 use meniscus_analysis::contact_angle_3d::contact_angle_3d;
 use sph::cases::{self, WallModel, WettingCase};
+use sph::StressForm;
 
 const NX: usize = 30;
 
 /// Mean sphere-fit angle over the second half of a run to `t_end` of the 3-D droplet with the
 /// input angle `theta`, started as a cap at `start` degrees.
 fn angle_3d(theta: f64, start: f64, t_end: f64) -> f64 {
+    angle_3d_with(theta, start, t_end, false)
+}
+
+/// [`angle_3d`] with the wall pushing with the fluid's own pressure when `mirror`
+/// (`StressForm::mirror_wall_pressure`).
+fn angle_3d_with(theta: f64, start: f64, t_end: f64, mirror: bool) -> f64 {
     let case = WettingCase {
         wall: WallModel::Angle { theta, gd: 1.0 },
         radius: 0.2,
@@ -41,6 +48,13 @@ fn angle_3d(theta: f64, start: f64, t_end: f64) -> f64 {
     };
     let (mut sim, zlo) = cases::wetting(NX, &case);
     assert!(sim.particles.n_local() < 10_000);
+    if mirror {
+        let ff = sim.forcefield.as_mut().unwrap();
+        ff.set_stress_form(StressForm {
+            mirror_wall_pressure: true,
+            ..ff.stress_form()
+        });
+    }
     let dx = 1.0 / NX as f64;
     let mut acc = Vec::new();
     each_late_sample(&mut sim, t_end, 10, |sim| {
@@ -62,6 +76,28 @@ fn sessile_droplet_3d_reaches_young() {
         eprintln!("3-D theta {theta} from {start}: {got:.2}");
         assert!(
             (got - theta).abs() < 6.0,
+            "θ = {theta}° from {start}°: {got:.2}°"
+        );
+    }
+}
+
+/// The wall pushing with the fluid's own pressure (`StressForm::mirror_wall_pressure`, an
+/// option) removes the 3-D bias towards wetting: the same case as
+/// [`sessile_droplet_3d_reaches_young`], 90° from a 105° cap and 60° from a 75° cap. Law:
+/// Young (at 90° the wall tensions are equal and the equilibrium is the hemisphere).
+/// Measured 90.98° and 59.16° (with the wall's own pressure, the default: 56.62° at 60°, and
+/// 87.0° at 90° in the full box, docs/wetting.md §5.3). Tolerance 3°: the sphere fit errs by up
+/// to 1.9° on lattice caps of this size and the window mean scatters by about ±1°; the
+/// default's 3.4° miss at 60° fails it, so the test shows what the option changes. 120° is
+/// left out: at this spacing it overshoots by 3.6° (the bias away from 90° of coarse
+/// resolution, as in 2-D; 2.2° at nx = 45, 0.5° at nx = 60).
+#[test]
+fn mirrored_wall_pressure_lifts_the_3d_bias() {
+    for (theta, start) in [(90.0, 105.0), (60.0, 75.0)] {
+        let got = angle_3d_with(theta, start, 0.3, true);
+        eprintln!("3-D, wall at the fluid's pressure, θ {theta} from {start}: {got:.2}");
+        assert!(
+            (got - theta).abs() < 3.0,
             "θ = {theta}° from {start}°: {got:.2}°"
         );
     }

@@ -52,12 +52,11 @@
 //! 3. *Density.* Wall particles keep their type's ρ₀ instead of the kernel sum (through which
 //!    every disturbance of the fluid next to the wall became a wall pressure gradient, i.e.
 //!    a force along the wall).
-//! 4. *Pressure.* In the pressure term of a fluid–wall pair the wall pushes with the fluid
-//!    particle's own pressure, `p̃_ij := p_i` (a mirror image of the fluid), instead of the
-//!    density-weighted mean with its own, which with ρ₀ held is always the ambient p(ρ₀): a
-//!    droplet's base, at p(ρ₀) plus the Laplace pressure, was held up by only half of the
-//!    latter, so the droplet sank onto the wall and spread (3-D, where the Laplace pressure
-//!    is twice the 2-D one: 3° below Young at 90°, nx = 30).
+//! 4. *Pressure* (optional, [`StressForm::mirror_wall_pressure`]): in the pressure term of
+//!    a fluid–wall pair the wall pushes with the fluid particle's own pressure, `p̃_ij := p_i`
+//!    (a mirror image of the fluid), instead of the density-weighted mean with its own, the
+//!    ambient p(ρ₀) when ρ₀ is held. It removes the 3-D bias towards wetting at the lecture's
+//!    sound speed; it is off by default (docs/wetting.md §5.4).
 //!
 //! The wall normal `n_w` and the distance d come from the wall's geometry, computed once per
 //! run from its particles ([`crate::wall_geometry`]: the level ½ of the wall's volume
@@ -65,8 +64,8 @@
 //! (walls cut from a lattice at an angle, curved walls); [`StressForm::wall_geometry`] false
 //! takes them from the nearest wall particles instead (right for rows parallel to the surface).
 //!
-//! The four are switched together by [`StressForm::rigid_walls`] / `hold_wall_density` /
-//! `mirror_wall_pressure`.
+//! The first three are switched together by [`StressForm::rigid_walls`] / `hold_wall_density`;
+//! the fourth by `mirror_wall_pressure`.
 //!
 //! # The contact angle as an input (`sph/contactangle`)
 //!
@@ -107,10 +106,12 @@ pub struct StressForm {
     /// pressure is the fluid particle's own, `p̃ = p_i`, as if the wall were the fluid's mirror
     /// image, so that the wall holds up whatever pressure the fluid has next to it (true);
     /// or the density-weighted mean `(ρ_w p_i + ρ_i p_w)/(ρ_i + ρ_w)` with the wall's own
-    /// pressure (false, the reference). With the wall density held at ρ₀ the wall's own
-    /// pressure is the ambient p(ρ₀), so a droplet's base, whose pressure is p(ρ₀) plus the
-    /// Laplace pressure, would be held up by only about half of the latter: it sinks and
-    /// spreads (docs/wetting.md §5.4).
+    /// pressure, the ambient p(ρ₀) when ρ₀ is held (false, the default and the reference).
+    /// With the wall's own pressure a droplet's base, at p(ρ₀) plus the Laplace pressure, is
+    /// held up by about half of the latter; in 3-D (twice the 2-D Laplace pressure) that sets
+    /// every angle 2–5° below Young at c = 10, which the mirror removes; in 2-D the two agree
+    /// within about 1° at nx ≥ 60, but the mirror misses a Bond-number-1 drop by 6° at nx = 40,
+    /// c = 25, so it is not the default (docs/wetting.md §5.4).
     pub mirror_wall_pressure: bool,
 }
 
@@ -131,7 +132,7 @@ impl StressForm {
         rigid_walls: true,
         hold_wall_density: true,
         wall_geometry: true,
-        mirror_wall_pressure: true,
+        mirror_wall_pressure: false,
     };
 }
 
