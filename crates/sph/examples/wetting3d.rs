@@ -10,7 +10,8 @@
 //! equilibrium cap, density within `delta=0.02`, never below 10), `samples=20`,
 //! `form=corr|summed|mirror` (the corrected model, default; or with the wall density summed
 //! instead of held at ρ₀; or with the wall pushing with the fluid's own pressure instead of
-//! its own, `StressForm::mirror_wall_pressure`), `pbg=P` (the pressure at ρ₀ instead of the lecture's ρc²).
+//! its own, `StressForm::mirror_wall_pressure`), `pbg=P` (the pressure at ρ₀ instead of the
+//! lecture's ρc²).
 //! Prints at each sample the angle from the sphere fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, the lowest fluid density and where the fastest particle is; at the end
 //! the means over the second half of the run, the drift of the fit angle over that window and
@@ -72,25 +73,20 @@ fn main() {
     // the partial forms of docs/wetting.md for diagnosis: `summed` lets the wall particles sum
     // their density like the fluid instead of holding ρ₀
     let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());
-    match form.as_str() {
-        "corr" => {}
-        "summed" => sim
-            .forcefield
-            .as_mut()
-            .unwrap()
-            .set_stress_form(StressForm {
-                hold_wall_density: false,
-                ..StressForm::CORRECTED
-            }),
-        "mirror" => sim
-            .forcefield
-            .as_mut()
-            .unwrap()
-            .set_stress_form(StressForm {
-                mirror_wall_pressure: true,
-                ..StressForm::CORRECTED
-            }),
+    let variant = match form.as_str() {
+        "corr" => None,
+        "summed" => Some(StressForm {
+            hold_wall_density: false,
+            ..StressForm::CORRECTED
+        }),
+        "mirror" => Some(StressForm {
+            mirror_wall_pressure: true,
+            ..StressForm::CORRECTED
+        }),
         f => panic!("unknown form {f} (corr|summed|mirror)"),
+    };
+    if let Some(f) = variant {
+        sim.forcefield.as_mut().unwrap().set_stress_form(f);
     }
     let dx = 1.0 / nx as f64;
     let n_steps = (t_end / sim.dt).round() as u64;

@@ -18,7 +18,9 @@
 //! wall along the box diagonal, tilted by atan(ly/lx) (measured with the flat-wall analysis
 //! in the wall's frame, whose surface line is the wall's volume surface, `TiltedGeometry::surface`).
 //! There `start=Θ` starts from the cap of the half-disc's area at Θ (default: the half-disc).
-//! `mirror=1`: the wall pushes with the fluid's own pressure (`StressForm::mirror_wall_pressure`). `walls=nearest`: the wall normal and distance from the nearest wall particles (the rule
+//! `mirror=1`: the wall pushes with the fluid's own pressure
+//! (`StressForm::mirror_wall_pressure`). `walls=nearest`: the wall normal and distance from
+//! the nearest wall particles (the rule
 //! before the wall geometry; default `walls=geometry`). `diag=1` also prints, at the start and at the end, how the rigid-wall model sees the wall
 //! from the fluid particles next to it ([`wall_view`]).
 mod common;

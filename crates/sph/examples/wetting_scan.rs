@@ -6,7 +6,8 @@
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density / the nearest-particle wall rule; or the corrected
-//! stress with the wall pushing with the fluid's own pressure, `StressForm::mirror_wall_pressure`), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
+//! stress with the wall pushing with the fluid's own pressure,
+//! `StressForm::mirror_wall_pressure`), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
 //! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10),
 //! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
