@@ -985,7 +985,7 @@ impl ForceField {
                 if r < h {
                     let vol_j = m_j / rho_j;
                     // wetting: a mirroring wall pushes with the fluid particle's pressure
-                    let (p_a, p_b) = match e.mirror {
+                    let (press_i, press_j) = match e.mirror {
                         1 => (s.mp[i], s.mp[i]),
                         2 => (s.mp[j], s.mp[j]),
                         _ => (s.mp[i], s.mp[j]),
@@ -995,8 +995,8 @@ impl ForceField {
                         vol_i * vol_i + vol_j * vol_j,
                         rho_i,
                         rho_j,
-                        p_a,
-                        p_b,
+                        press_i,
+                        press_j,
                         eta,
                         fk,
                         d,
