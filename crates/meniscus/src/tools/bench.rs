@@ -1,7 +1,8 @@
 //! `meniscus bench CASE`: runs a named case for N steps and prints particle-steps/s,
-//! neighbours per particle, threads and the time split.
+//! neighbours per particle, threads and the time split; with `--scaling`, the thread scaling
+//! and the machine's own ceiling measured side by side in one process.
 
-use sph::NoHooks;
+use sph::{NoHooks, Simulation};
 use std::time::Instant;
 
 /// Arguments of `meniscus bench`.
@@ -19,6 +20,20 @@ pub struct Args {
     /// Threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// Measure the scaling instead: alternate slices of `--slice` steps on 1 thread, on
+    /// `--threads` threads and, for the machine's ceiling, two copies of the case stepping on
+    /// 1 thread each at the same time; `--rounds` rounds of the three.
+    #[arg(long)]
+    scaling: bool,
+    /// Steps per slice of `--scaling`.
+    #[arg(long, default_value_t = 40)]
+    slice: u64,
+    /// Rounds of `--scaling`.
+    #[arg(long, default_value_t = 15)]
+    rounds: usize,
+    /// With `--scaling`, print each round's four rates (particle-steps/s).
+    #[arg(long)]
+    per_round: bool,
 }
 
 pub fn run(a: Args) -> Result<(), String> {
@@ -27,16 +42,12 @@ pub fn run(a: Args) -> Result<(), String> {
             .map(|n| n.get())
             .unwrap_or(1)
     });
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| e.to_string())?;
+    if a.scaling {
+        return scaling(&a, threads);
+    }
+    let pool = pool(threads)?;
     pool.install(|| {
-        let mut sim = match a.case.as_str() {
-            "contact-angle" => sph::cases::contact_angle(a.nx, 0.5).0,
-            "square-to-sphere" => sph::cases::square_to_sphere(a.nx, 3),
-            other => return Err(format!("unknown case '{other}' (contact-angle, square-to-sphere)")),
-        };
+        let mut sim = build(&a)?;
         sim.run(10, &mut NoHooks).map_err(|e| e.to_string())?;
         let (t0, r0) = (sim.timings, sim.rebuilds);
         let start = Instant::now();
@@ -68,4 +79,117 @@ pub fn run(a: Args) -> Result<(), String> {
         );
         Ok(())
     })
+}
+
+fn pool(threads: usize) -> Result<rayon::ThreadPool, String> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| e.to_string())
+}
+
+fn build(a: &Args) -> Result<Simulation, String> {
+    match a.case.as_str() {
+        "contact-angle" => Ok(sph::cases::contact_angle(a.nx, 0.5).0),
+        "square-to-sphere" => Ok(sph::cases::square_to_sphere(a.nx, 3)),
+        other => Err(format!(
+            "unknown case '{other}' (contact-angle, square-to-sphere)"
+        )),
+    }
+}
+
+/// Steps `sim` `n` times on `pool` (after its set-up) and returns the wall time.
+fn slice(pool: &rayon::ThreadPool, sim: &mut Simulation, n: u64) -> Result<f64, String> {
+    pool.install(|| {
+        let warm = sph::warm::WarmPool::new();
+        let t = Instant::now();
+        for _ in 0..n {
+            warm.arm();
+            sim.step(&mut NoHooks).map_err(|e| e.to_string())?;
+        }
+        Ok(t.elapsed().as_secs_f64())
+    })
+}
+
+/// The scaling, robust to a host whose speed changes from one second to the next: the
+/// slices of one round follow each other within a fraction of a second, so a slow phase of
+/// the host slows all three arms of a round alike, and the ratios are taken per round.
+/// The two copies of the ceiling arm run the same case on 1 thread each, as two 1-thread
+/// processes would (if each is X % slower than one alone, two threads can at best reach
+/// 2(1 − X) times one thread on this machine at that time). Results do not depend on the
+/// thread count, so alternating the pools changes no number of the run.
+fn scaling(a: &Args, threads: usize) -> Result<(), String> {
+    if threads < 2 {
+        return Err("--scaling needs --threads of 2 or more".into());
+    }
+    if a.rounds == 0 || a.slice == 0 {
+        return Err("--scaling needs --rounds and --slice of 1 or more".into());
+    }
+    let (one, other, many) = (pool(1)?, pool(1)?, pool(threads)?);
+    let mut sim = build(a)?;
+    let mut copy = build(a)?;
+    for (p, s) in [(&one, &mut sim), (&other, &mut copy)] {
+        p.install(|| s.setup(&mut NoHooks))
+            .map_err(|e| e.to_string())?;
+        slice(p, s, 10)?;
+    }
+    let n = sim.particles.n_local() as f64;
+    let rate = |wall: f64| n * a.slice as f64 / wall;
+    let (mut alone, mut both, mut multi) = (vec![], vec![], vec![]);
+    let (mut scale, mut ceiling) = (vec![], vec![]);
+    for _ in 0..a.rounds {
+        let r1 = rate(slice(&one, &mut sim, a.slice)?);
+        let (ra, rb) = std::thread::scope(|sc| {
+            let h = sc.spawn(|| slice(&other, &mut copy, a.slice));
+            let ra = slice(&one, &mut sim, a.slice);
+            let rb = h
+                .join()
+                .map_err(|_| "the second copy panicked".to_string())?;
+            Ok::<_, String>((rate(ra?), rate(rb?)))
+        })?;
+        let rn = rate(slice(&many, &mut sim, a.slice)?);
+        alone.push(r1);
+        both.push(ra + rb);
+        multi.push(rn);
+        scale.push(rn / r1);
+        if a.per_round {
+            println!(
+                "round: 1 thread {r1:.3e}, copies {ra:.3e} + {rb:.3e}, {threads} threads {rn:.3e}"
+            );
+        }
+        ceiling.push((ra + rb) / r1);
+    }
+    println!(
+        "case {} nx {} dimension {}: {} particles, {} neighbours per particle in the lists, {} rounds of {} steps per arm",
+        a.case,
+        a.nx,
+        sim.domain.dim,
+        n,
+        format_args!("{:.1}", sim.neighbor_list().mean_neighbors()),
+        a.rounds,
+        a.slice
+    );
+    println!(
+        "median particle-steps/s: 1 thread {:.3e}, {threads} threads {:.3e}, two 1-thread copies at once {:.3e} (sum)",
+        median(&mut alone),
+        median(&mut multi),
+        median(&mut both)
+    );
+    let (s_med, s_lo, s_hi) = spread(&mut scale);
+    let (c_med, c_lo, c_hi) = spread(&mut ceiling);
+    println!(
+        "scaling {threads} t / 1 t per round: median {s_med:.3} (quartiles {s_lo:.3}–{s_hi:.3}); machine ceiling (two copies / one alone): median {c_med:.3} (quartiles {c_lo:.3}–{c_hi:.3})"
+    );
+    Ok(())
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    spread(v).0
+}
+
+/// Median and quartiles (nearest rank).
+fn spread(v: &mut [f64]) -> (f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+    (at(0.5), at(0.25), at(0.75))
 }

@@ -333,6 +333,38 @@ fn bench_prints_throughput_and_split() {
     assert!(err.contains("unknown case 'nope'"), "{err}");
 }
 
+/// `bench --scaling`: the three arms of every round and the two medians, and a clear error
+/// for a scaling run on one thread.
+#[test]
+fn bench_scaling_prints_ratio_and_ceiling() {
+    let run = Run::new("bench-scaling");
+    let args = [
+        "bench",
+        "--nx",
+        "20",
+        "--scaling",
+        "--slice",
+        "2",
+        "--rounds",
+        "3",
+    ];
+    let (code, out, err) = meniscus(
+        &run.dir,
+        &[&args[..], &["--threads", "2", "--per-round"]].concat(),
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert_eq!(out.matches("round: 1 thread").count(), 3, "{out}");
+    assert!(out.contains("3 rounds of 2 steps per arm"), "{out}");
+    assert!(out.contains("scaling 2 t / 1 t per round: median"), "{out}");
+    assert!(out.contains("machine ceiling"), "{out}");
+    let (code, _, err) = meniscus(&run.dir, &[&args[..], &["--threads", "1"]].concat());
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--scaling needs --threads of 2 or more"),
+        "{err}"
+    );
+}
+
 /// `dump image` from a script: a known two-particle scene (type 1 red at the left, type 2
 /// green at the right of a 2-D box, white background), PNG or PPM by the file name's ending;
 /// the pixel colours are where the particles are.
