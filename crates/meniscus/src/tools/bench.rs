@@ -135,8 +135,8 @@ fn scaling(a: &Args, threads: usize) -> Result<(), String> {
     }
     let n = sim.particles.n_local() as f64;
     let rate = |wall: f64| n * a.slice as f64 / wall;
-    let (mut alone, mut both, mut multi) = (vec![], vec![], vec![]);
-    let (mut scale, mut ceiling) = (vec![], vec![]);
+    // per round: 1 thread alone, the two concurrent copies together, `threads` threads
+    let mut rounds = Vec::with_capacity(a.rounds);
     for _ in 0..a.rounds {
         let r1 = rate(slice(&one, &mut sim, a.slice)?);
         let (ra, rb) = std::thread::scope(|sc| {
@@ -148,47 +148,39 @@ fn scaling(a: &Args, threads: usize) -> Result<(), String> {
             Ok::<_, String>((rate(ra?), rate(rb?)))
         })?;
         let rn = rate(slice(&many, &mut sim, a.slice)?);
-        alone.push(r1);
-        both.push(ra + rb);
-        multi.push(rn);
-        scale.push(rn / r1);
         if a.per_round {
             println!(
                 "round: 1 thread {r1:.3e}, copies {ra:.3e} + {rb:.3e}, {threads} threads {rn:.3e}"
             );
         }
-        ceiling.push((ra + rb) / r1);
+        rounds.push([r1, ra + rb, rn]);
     }
+    let column = |f: &dyn Fn(&[f64; 3]) -> f64| spread(rounds.iter().map(f).collect());
     println!(
-        "case {} nx {} dimension {}: {} particles, {} neighbours per particle in the lists, {} rounds of {} steps per arm",
+        "case {} nx {} dimension {}: {n} particles, {:.1} neighbours per particle in the lists, {} rounds of {} steps per arm",
         a.case,
         a.nx,
         sim.domain.dim,
-        n,
-        format_args!("{:.1}", sim.neighbor_list().mean_neighbors()),
+        sim.neighbor_list().mean_neighbors(),
         a.rounds,
         a.slice
     );
     println!(
         "median particle-steps/s: 1 thread {:.3e}, {threads} threads {:.3e}, two 1-thread copies at once {:.3e} (sum)",
-        median(&mut alone),
-        median(&mut multi),
-        median(&mut both)
+        column(&|r| r[0]).0,
+        column(&|r| r[2]).0,
+        column(&|r| r[1]).0
     );
-    let (s_med, s_lo, s_hi) = spread(&mut scale);
-    let (c_med, c_lo, c_hi) = spread(&mut ceiling);
+    let (s_med, s_lo, s_hi) = column(&|r| r[2] / r[0]);
+    let (c_med, c_lo, c_hi) = column(&|r| r[1] / r[0]);
     println!(
         "scaling {threads} t / 1 t per round: median {s_med:.3} (quartiles {s_lo:.3}–{s_hi:.3}); machine ceiling (two copies / one alone): median {c_med:.3} (quartiles {c_lo:.3}–{c_hi:.3})"
     );
     Ok(())
 }
 
-fn median(v: &mut [f64]) -> f64 {
-    spread(v).0
-}
-
 /// Median and quartiles (nearest rank).
-fn spread(v: &mut [f64]) -> (f64, f64, f64) {
+fn spread(mut v: Vec<f64>) -> (f64, f64, f64) {
     v.sort_by(f64::total_cmp);
     let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
     (at(0.5), at(0.25), at(0.75))
