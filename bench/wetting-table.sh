@@ -20,8 +20,11 @@ shift $((OPTIND - 1))
 [ $# -ge 1 ] || set -- 60 121
 [ -n "$out" ] || { out=$(mktemp -d); trap 'rm -rf "$out"' EXIT; }
 mkdir -p "$out"
-cargo build --release -q -p sph --example wetting_scan
-bin=${CARGO_TARGET_DIR:-target}/release/examples/wetting_scan
+root=$(cd "$(dirname "$0")/.." && pwd)
+(cd "$root" && cargo build --release -q -p sph --example wetting_scan)
+target=${CARGO_TARGET_DIR:-$root/target}
+case $target in /*) ;; *) target=$root/$target ;; esac
+bin=$target/release/examples/wetting_scan
 
 # key | Young | model | ARGS at nx = 60 | at 121 | at 241
 rows='c2|60|α 1, 1, 0.5 (lecture case 2), c = 10 (14.14 at 241)|t=0.6 dw=0.5 start=cap samples=24|t=0.6 dw=0.5 start=cap samples=24|t=0.6 dw=0.5 c=14.14 start=cap samples=24
