@@ -26,7 +26,7 @@ fi
 "$lmp" plot "$dname/rg.dat" --x 1 --y 2 --xlabel "time" --ylabel "radius of gyration" \
     --title "droplet shape, case $icase, nx = $nx" -o "$dname/rg.png" > /dev/null
 echo
-tail -n 1 "$dname/angle.dat"
+grep -E '^# (mean over|still moving)' "$dname/angle.dat" || tail -n 1 "$dname/angle.dat"
 echo "outputs in $here/$dname:"
 echo "  dump*.dat (every 100 steps; OVITO/VMD read them), rg.dat (time, Rg, aspect), droplet.dat (initial state)"
 echo "  droplet.gif (animation), final.png (last frame), angle.dat + angle.png (contact angle per frame), rg.png"

@@ -197,6 +197,61 @@ pub fn run(a: Args) -> Result<(), String> {
             sd(2)
         ));
     }
+    let drift = window_drift(half);
+    if let Some(d) = drift {
+        summary.push_str(&format!(", drift {:+.2}° over them", d.change));
+    }
     println!("{summary}");
+    if let Some(d) = drift.filter(DriftFit::still_moving) {
+        println!(
+            "# still moving: the fit angle changed by {:+.2}° over the last half (scatter about its trend {:.2}°); run longer before taking the mean as the equilibrium",
+            d.change, d.scatter
+        );
+    }
     Ok(())
+}
+
+/// The least-squares trend of the fit angle over the frames of the window.
+#[derive(Clone, Copy)]
+struct DriftFit {
+    /// Change of the trend line from the first frame of the window to the last (°).
+    change: f64,
+    /// Standard deviation of the angles about the trend line (°).
+    scatter: f64,
+}
+
+impl DriftFit {
+    /// A trend of more than 1° across the window (the window mean then sits more than 0.5°
+    /// from its end, a quarter of the 2° to which contact angles are judged) that stands
+    /// above twice the scatter about it.
+    fn still_moving(&self) -> bool {
+        self.change.abs() > 1.0 && self.change.abs() > 2.0 * self.scatter
+    }
+}
+
+/// The trend of the fit angle (column 0) against the step, over at least 3 frames.
+fn window_drift(rows: &[(u64, Vec<f64>)]) -> Option<DriftFit> {
+    if rows.len() < 3 {
+        return None;
+    }
+    let n = rows.len() as f64;
+    let (ms, ma) = rows
+        .iter()
+        .fold((0.0, 0.0), |(s, a), r| (s + r.0 as f64 / n, a + r.1[0] / n));
+    let (sxx, sxy) = rows.iter().fold((0.0, 0.0), |(xx, xy), r| {
+        let ds = r.0 as f64 - ms;
+        (xx + ds * ds, xy + ds * (r.1[0] - ma))
+    });
+    if sxx <= 0.0 {
+        return None;
+    }
+    let slope = sxy / sxx;
+    let resid = rows
+        .iter()
+        .map(|r| (r.1[0] - ma - slope * (r.0 as f64 - ms)).powi(2))
+        .sum::<f64>();
+    Some(DriftFit {
+        change: slope * (rows[rows.len() - 1].0 - rows[0].0) as f64,
+        scatter: (resid / (n - 2.0).max(1.0)).sqrt(),
+    })
 }

@@ -80,6 +80,47 @@ fn analyze_contact_angle_of_known_droplets() {
     assert!(err.contains("no column 'y'"), "{err}");
 }
 
+/// A droplet still moving across the last half of the frames is named as such: synthetic
+/// frames whose angle rises by 4° per frame (a trend of 8° over the last three) get the
+/// "still moving" line, frames of one angle do not (their trend is 0 to the fit's digits).
+#[test]
+fn analyze_contact_angle_names_a_moving_droplet() {
+    let run = Run::new("analyze-drift");
+    let frames = |angles: &[f64]| {
+        angles
+            .iter()
+            .enumerate()
+            .map(|(k, th)| droplet_dump(*th, 100 * k as u64))
+            .collect::<String>()
+    };
+    std::fs::write(
+        run.dir.join("moving.dat"),
+        frames(&[100.0, 104.0, 108.0, 112.0, 116.0, 120.0]),
+    )
+    .unwrap();
+    std::fs::write(run.dir.join("still.dat"), frames(&[90.0; 6])).unwrap();
+    let (code, out, err) = meniscus(&run.dir, &["analyze", "contact-angle", "moving.dat"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.contains("# still moving: the fit angle changed by +"),
+        "{out}"
+    );
+    let drift: f64 = out
+        .split(", drift ")
+        .nth(1)
+        .and_then(|s| s.split('°').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no drift in {out}"));
+    assert!((drift - 8.0).abs() < 1.0, "drift {drift}: {out}");
+    let (code, out, err) = meniscus(&run.dir, &["analyze", "contact-angle", "still.dat"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(!out.contains("still moving"), "{out}");
+    assert!(
+        out.contains(", drift +0.00° over them") || out.contains(", drift -0.00° over them"),
+        "{out}"
+    );
+}
+
 /// A synthetic 3-D sessile droplet of known angle θ on a cubic lattice (dx = 1/60): the
 /// sites inside a spherical cap of the volume of a hemisphere of radius 0.2, whose centre sits
 /// −R cos θ above the wall surface, gas around it, three wall layers below (z). A dump frame.
