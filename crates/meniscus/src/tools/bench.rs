@@ -173,8 +173,13 @@ fn scaling(a: &Args, threads: usize) -> Result<(), String> {
     );
     let (s_med, s_lo, s_hi) = column(&|r| r[2] / r[0]);
     let (c_med, c_lo, c_hi) = column(&|r| r[1] / r[0]);
+    // what the threads reach of what two independent copies reach in the same round
+    let (e_med, e_lo, e_hi) = column(&|r| r[2] / r[1]);
     println!(
         "scaling {threads} t / 1 t per round: median {s_med:.3} (quartiles {s_lo:.3}–{s_hi:.3}); machine ceiling (two copies / one alone): median {c_med:.3} (quartiles {c_lo:.3}–{c_hi:.3})"
+    );
+    println!(
+        "{threads} threads against the two copies together, per round: median {e_med:.3} (quartiles {e_lo:.3}–{e_hi:.3})"
     );
     Ok(())
 }

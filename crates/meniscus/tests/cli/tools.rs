@@ -398,6 +398,10 @@ fn bench_scaling_prints_ratio_and_ceiling() {
     assert!(out.contains("3 rounds of 2 steps per arm"), "{out}");
     assert!(out.contains("scaling 2 t / 1 t per round: median"), "{out}");
     assert!(out.contains("machine ceiling"), "{out}");
+    assert!(
+        out.contains("2 threads against the two copies together, per round: median"),
+        "{out}"
+    );
     let (code, _, err) = meniscus(&run.dir, &[&args[..], &["--threads", "1"]].concat());
     assert_eq!(code, 1);
     assert!(
