@@ -5,6 +5,7 @@
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSide, WallSurface};
 use meniscus_analysis::contact_angle_3d::contact_angle_3d;
 use meniscus_analysis::sessile::fit_droplet_profile;
+use meniscus_analysis::stats::linear_fit;
 use meniscus_io::DumpReader;
 use std::path::PathBuf;
 
@@ -234,24 +235,16 @@ fn window_drift(rows: &[(u64, Vec<f64>)]) -> Option<DriftFit> {
     if rows.len() < 3 {
         return None;
     }
-    let n = rows.len() as f64;
-    let (ms, ma) = rows
+    let steps: Vec<f64> = rows.iter().map(|r| r.0 as f64).collect();
+    let angles: Vec<f64> = rows.iter().map(|r| r.1[0]).collect();
+    let (slope, intercept) = linear_fit(&steps, &angles).ok()?;
+    let resid: f64 = steps
         .iter()
-        .fold((0.0, 0.0), |(s, a), r| (s + r.0 as f64 / n, a + r.1[0] / n));
-    let (sxx, sxy) = rows.iter().fold((0.0, 0.0), |(xx, xy), r| {
-        let ds = r.0 as f64 - ms;
-        (xx + ds * ds, xy + ds * (r.1[0] - ma))
-    });
-    if sxx <= 0.0 {
-        return None;
-    }
-    let slope = sxy / sxx;
-    let resid = rows
-        .iter()
-        .map(|r| (r.1[0] - ma - slope * (r.0 as f64 - ms)).powi(2))
-        .sum::<f64>();
+        .zip(&angles)
+        .map(|(s, a)| (a - intercept - slope * s).powi(2))
+        .sum();
     Some(DriftFit {
-        change: slope * (rows[rows.len() - 1].0 - rows[0].0) as f64,
-        scatter: (resid / (n - 2.0).max(1.0)).sqrt(),
+        change: slope * (steps[steps.len() - 1] - steps[0]),
+        scatter: (resid / (rows.len() as f64 - 2.0)).sqrt(),
     })
 }
