@@ -2,12 +2,13 @@
 //!
 //! `cargo run --release -p sph --example wetting_scan -- [key=value ...]` with
 //! `nx=60 t=0.5 gd=1 gw=1 dw=0.5` (pair tensions) or `theta=60` (angle as input),
-//! `form=corr|ref|iso|split|pi|summed|nearest|mirror` (corrected stress, the reference's
+//! `form=corr|ref|iso|split|pi|summed|nearest|mirror|particleband` (corrected stress, the reference's
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
 //! isotropic part only / per-interface only / per-interface + full isotropic, walls a phase /
 //! everything but the held wall density / the nearest-particle wall rule; or the corrected
 //! stress with the wall pushing with the fluid's own pressure,
-//! `StressForm::mirror_wall_pressure`), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
+//! `StressForm::mirror_wall_pressure`; or with each particle's own band weight in the
+//! contact-line force, `StressForm::pair_band` false, the model up to session 7), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
 //! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10),
 //! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
@@ -90,6 +91,7 @@ fn main() {
         hold_wall_density: false,
         wall_geometry: rigid_walls,
         mirror_wall_pressure: false,
+        pair_band: rigid_walls,
     };
     let f = match form.as_str() {
         "iso" => Some(custom(false, true, false)),
@@ -102,6 +104,10 @@ fn main() {
         }),
         "mirror" => Some(StressForm {
             mirror_wall_pressure: true,
+            ..StressForm::CORRECTED
+        }),
+        "particleband" => Some(StressForm {
+            pair_band: false,
             ..StressForm::CORRECTED
         }),
         "corr" | "ref" => None,

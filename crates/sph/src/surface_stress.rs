@@ -13,7 +13,9 @@ use crate::kernel::Kernel;
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
 use crate::physics::surface::Sym3;
-use crate::physics::wetting::{interface_stress, stress_of, StressForm, MAX_TYPES};
+use crate::physics::wetting::{
+    interface_stress, pair_band_normalisation, stress_of, StressForm, MAX_TYPES,
+};
 use crate::wall_geometry::{WallFrame, WallPoint};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -195,8 +197,29 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
     }
     let l_inv = l.inverse();
     let alpha_aw = alpha(ti, w);
+    // the band-weighted gradients: χ_i g_ib, or with `pair_band` Σ_{j∈b} ½(χ_i + χ_j) (…)
+    // with χ_j from j's height d_i + (x_j − x_i)·n_w over the wall's tangent plane, so that a
+    // cross-phase pair weighs the same from both sides (physics::wetting, item 2)
+    let mut band = [DVec3::ZERO; MAX_TYPES];
+    let scale = if c.form.pair_band {
+        for (j, fj) in pairs() {
+            let tj = c.kind[j] as usize;
+            if c.rigid[tj] || tj == ti {
+                continue;
+            }
+            let chi_j = (1.0 - (dist + (c.x[j] - xi).dot(nw)).max(0.0) / depth).max(0.0);
+            let vj = c.vol[j];
+            band[tj] += (-vj * vj * inv_vol_i * fj * 0.5 * (chi + chi_j)) * (xi - c.x[j]);
+        }
+        vol_i / (0.5 * depth * pair_band_kappa(h(ti, w), spacing, c.dim))
+    } else {
+        for (b, &gb) in g.iter().enumerate() {
+            band[b] = chi * gb;
+        }
+        vol_i / (0.5 * depth)
+    };
     let mut f = DVec3::ZERO;
-    for (b, &gb) in g.iter().enumerate() {
+    for (b, &gb) in band[..c.nt1].iter().enumerate() {
         if c.rigid[b] || b == ti || gb == DVec3::ZERO || alpha(ti, b) == 0.0 {
             continue;
         }
@@ -204,7 +227,26 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
         let tangential = gc - gc.dot(nw) * nw;
         f -= (alpha(b, w) - alpha_aw) * tangential;
     }
-    (stress, mirror + f * (chi / (0.5 * depth) * vol_i), colour)
+    (stress, mirror + f * scale, colour)
+}
+
+/// [`pair_band_normalisation`] of the quintic colour kernel for cutoff `h`, wall spacing `s`
+/// and dimension `dim`, kept per thread for the last arguments (a wall's particles share
+/// them; the lattice sum costs some hundred kernel evaluations).
+fn pair_band_kappa(h: f64, s: f64, dim: usize) -> f64 {
+    thread_local! {
+        static LAST: std::cell::Cell<(u64, u64, usize, f64)> =
+            const { std::cell::Cell::new((0, 0, 0, 1.0)) };
+    }
+    LAST.with(|last| {
+        let (hb, sb, d, kappa) = last.get();
+        if (hb, sb, d) == (h.to_bits(), s.to_bits(), dim) {
+            return kappa;
+        }
+        let kappa = pair_band_normalisation(Kernel::Quintic.in_dim(dim), h, s);
+        last.set((h.to_bits(), s.to_bits(), dim, kappa));
+        kappa
+    })
 }
 
 /// Copies the owned stresses to the ghosts (`src[k]` is the source of ghost `n + k`).

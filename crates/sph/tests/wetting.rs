@@ -381,6 +381,18 @@ fn rigid_walls_are_detected_from_setforce() {
 /// x-force on the fluid right of the droplet's axis after the set-up's force evaluation (the
 /// particles at rest: no viscous force; uniform density on the lattice: no pressure force).
 fn right_half_force(nx: usize, theta_model: f64, theta_cap: f64) -> f64 {
+    right_half_force_of(nx, theta_model, theta_cap, None, |_| true)
+}
+
+/// [`right_half_force`] over the fluid particles whose type `keep` accepts, with the stress
+/// form `form` (default: the case's).
+fn right_half_force_of(
+    nx: usize,
+    theta_model: f64,
+    theta_cap: f64,
+    form: Option<StressForm>,
+    keep: impl Fn(u32) -> bool,
+) -> f64 {
     let case = WettingCase {
         wall: WallModel::Angle {
             theta: theta_model,
@@ -390,11 +402,14 @@ fn right_half_force(nx: usize, theta_model: f64, theta_cap: f64) -> f64 {
         ..WettingCase::default()
     };
     let (mut sim, _) = cases::wetting(nx, &case);
+    if let Some(form) = form {
+        sim.forcefield.as_mut().unwrap().set_stress_form(form);
+    }
     sim.setup(&mut NoHooks).unwrap();
     let p = &sim.particles;
     let axis = 0.5 * (1.0 + 6.0 / nx as f64);
     (0..p.n_local())
-        .filter(|&i| p.kind[i] != 3 && p.x[i].x > axis)
+        .filter(|&i| p.kind[i] != 3 && keep(p.kind[i]) && p.x[i].x > axis)
         .map(|i| p.f[i].x)
         .sum()
 }
@@ -426,6 +441,43 @@ fn contact_line_force_integrates_to_young() {
         );
         assert!((cl / want - 1.0).abs() < 5e-3, "{cl} vs {want}");
         assert!((-at_90 - 1.0).abs() < 1e-2, "tension {}", -at_90);
+    }
+}
+
+/// The two sides of the interface share the contact-line force (nearly) equally. Law: each
+/// side of a fluid interface holds half of ∫|∇C| = 1, so in the continuum the droplet's
+/// particles and the gas's carry half of α_gd cos θ each, at every angle. Measured on the caps
+/// of `contact_line_force_integrates_to_young` (nx = 40), the droplet's share: with the
+/// pair-averaged band weight (the default) 0.470–0.532 from 30° to 160°, the phase in the
+/// acute wedge carrying 0.516–0.532; with each particle's own weight (`pair_band` false) the
+/// wedge carries 0.574–0.607. The pair weight's residue is the gradient correction L_i⁻¹,
+/// which differs between the two particles of a pair at different heights (a static lattice,
+/// so the numbers are exact and the tolerance only needs to separate the two weights): the
+/// wedge's share within 0.035 of ½ for the default, and above 0.56 for the old weight.
+#[test]
+fn both_sides_carry_half_of_the_contact_line_force() {
+    let nx = 40;
+    let drop = |k: u32| k == 2;
+    for theta in [30.0f64, 60.0, 120.0, 150.0, 160.0] {
+        let share = |form: StressForm| {
+            let cl = |keep: &dyn Fn(u32) -> bool| {
+                right_half_force_of(nx, theta, theta, Some(form), keep)
+                    - right_half_force_of(nx, 90.0, theta, Some(form), keep)
+            };
+            cl(&drop) / cl(&|_| true)
+        };
+        let pair = share(StressForm::CORRECTED);
+        let own = share(StressForm {
+            pair_band: false,
+            ..StressForm::CORRECTED
+        });
+        let wedge = if theta < 90.0 { own } else { 1.0 - own };
+        println!(
+            "θ = {theta}°: droplet's share {pair:.4} (pair weight), {own:.4} (own weight; \
+             the acute wedge carries {wedge:.4})"
+        );
+        assert!((pair - 0.5).abs() < 0.035, "{theta}: {pair}");
+        assert!(wedge > 0.56, "{theta}: {wedge}");
     }
 }
 
@@ -494,23 +546,25 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
     );
 }
 
-/// Spurious currents (issue 4, item 5; docs/wetting.md §6.1). Law: a droplet at its
+/// Spurious currents (issue 4, item 5; docs/wetting.md §5.5, §6.1). Law: a droplet at its
 /// equilibrium shape is at rest, u = 0, so every speed is an error; measured as the capillary
 /// number Ca = η u_max/α_gd of the mean over the second half of the per-sample largest fluid
 /// speed (10 samples of t ∈ [0.3, 0.6]). Case 2 (Young 60°) from a cap at 60°, nx = 40, c = 10:
-/// with the lecture's pressure level (p(ρ₀) = ρc² = 100) Ca = 1.14e-2 (58.97°); with the
-/// largest background pressure the time step allows (`stable_background_pressure`: 614)
-/// 5.95e-3 (62.23°). The bounds (8e-3, and at most 0.65 of the lecture level's value; measured
-/// ratio 0.52) are those measurements with a margin for the scatter of a 10-sample mean
-/// (±10 %): a regression bound on a model error that does not vanish with resolution
-/// (Ca ≈ 9e-3 at nx = 121 without the background pressure, 4e-3 with it), not a convergence
-/// check. The option pins the contact line (hysteresis ±3° at nx = 60) and so moves the
-/// angle (+3.3° here, +1.9° at nx = 121 for case 2): the angle is checked within 4° only.
+/// with each particle's own band weight (the model up to session 7) Ca = 1.14e-2 (58.97°);
+/// with the pair-averaged weight (the default) 8.49e-3 (59.02°); with that and the largest
+/// background pressure the time step allows (`stable_background_pressure`: 614) 6.93e-3
+/// (61.75°). The bounds (the default at most 0.85 of the old weight's, measured 0.745; the
+/// background pressure below 8e-3 and at most 0.95 of the default's, measured 0.82) are those
+/// measurements with a margin for the scatter of a 10-sample mean (±10 %): regression bounds
+/// on a model error that does not vanish with resolution, not a convergence check. The option
+/// pins the contact line (hysteresis ±3° at nx = 60) and so moves the angle (+2.7° here): the
+/// angle is checked within 4° only.
 #[test]
-fn background_pressure_halves_the_spurious_currents() {
+fn pair_band_and_background_pressure_lower_the_spurious_currents() {
     let nx = 40;
-    let run = |case: &WettingCase| {
+    let run = |case: &WettingCase, form: StressForm| {
         let (mut sim, ylo) = cases::wetting(nx, case);
+        sim.forcefield.as_mut().unwrap().set_stress_form(form);
         let (mut u, mut theta, mut k) = (0.0, 0.0, 0.0);
         each_late_sample(&mut sim, 0.6, 20, |sim| {
             let p = &sim.particles;
@@ -533,13 +587,21 @@ fn background_pressure_halves_the_spurious_currents() {
         background_pressure: Some(p_bg),
         ..lecture
     };
-    let (ca0, theta0) = run(&lecture);
-    let (ca, theta) = run(&damped);
+    let own_weight = StressForm {
+        pair_band: false,
+        ..StressForm::CORRECTED
+    };
+    let (ca_own, theta_own) = run(&lecture, own_weight);
+    let (ca0, theta0) = run(&lecture, StressForm::CORRECTED);
+    let (ca, theta) = run(&damped, StressForm::CORRECTED);
     println!(
-        "case 2 from a 60° cap, nx = {nx}: Ca = {ca0:.2e} ({theta0:.2}°) at p(ρ₀) = 100, \
-         {ca:.2e} ({theta:.2}°) at p(ρ₀) = {p_bg:.0}"
+        "case 2 from a 60° cap, nx = {nx}: Ca = {ca_own:.2e} ({theta_own:.2}°) with the \
+         particles' own band weight, {ca0:.2e} ({theta0:.2}°) with the pair weight at \
+         p(ρ₀) = 100, {ca:.2e} ({theta:.2}°) at p(ρ₀) = {p_bg:.0}"
     );
+    assert!(ca0 < 0.85 * ca_own, "Ca = {ca0} against {ca_own}");
     assert!(ca < 8e-3, "Ca = {ca}");
-    assert!(ca < 0.65 * ca0, "Ca = {ca} against {ca0}");
+    assert!(ca < 0.95 * ca0, "Ca = {ca} against {ca0}");
+    assert!((theta0 - 60.0).abs() < 2.0, "{theta0} vs 60");
     assert!((theta - 60.0).abs() < 4.0, "{theta} vs 60");
 }

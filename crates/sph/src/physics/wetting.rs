@@ -49,6 +49,15 @@
 //!    (1999) for the kernel the wall cuts off. Each side of a fluid interface holds half of
 //!    `∫|∇C| = 1`, so both sides together carry the full jump, spread over the interface
 //!    layer within h of the wall (not concentrated in the first particle row).
+//!
+//!    With [`StressForm::pair_band`] (the default) the band weight belongs to the pair, not
+//!    to the particle: `χ_i g_ib` becomes `Σ_{j ∈ b} ½(χ_i + χ_j)(σ_i/σ_j²)(−F_ij) r_ij`,
+//!    divided by the lattice normalisation κ of [`pair_band_normalisation`]. A cross-phase
+//!    pair then weighs the same from both of its particles, so the two sides of the interface
+//!    carry equal halves of the force, as in the continuum. With the particle's own weight
+//!    the side whose cross-phase neighbours sit higher above the wall (the phase that meets
+//!    the wall in the acute wedge) carries 60 % of it: that uneven split pushes the angles
+//!    away from 90° near 20° and 160° and feeds the spurious flow (docs/wetting.md §5.5).
 //! 3. *Density.* Wall particles keep their type's ρ₀ instead of the kernel sum (through which
 //!    every disturbance of the fluid next to the wall became a wall pressure gradient, i.e.
 //!    a force along the wall).
@@ -113,6 +122,12 @@ pub struct StressForm {
     /// within about 1° at nx ≥ 60, but the mirror misses a Bond-number-1 drop by 6° at nx = 40,
     /// c = 25, so it is not the default (docs/wetting.md §5.4).
     pub mirror_wall_pressure: bool,
+    /// With `rigid_walls`: the contact-line force's band weight χ of a cross-phase pair is
+    /// the mean of its two particles' weights, `½(χ_i + χ_j)` (module doc), so that both sides
+    /// of a fluid interface carry half of the force (true, the default); or each particle's
+    /// own `χ_i` (false, the model up to session 7), with which the phase in the acute wedge
+    /// carries 60 % of it.
+    pub pair_band: bool,
 }
 
 impl StressForm {
@@ -124,6 +139,7 @@ impl StressForm {
         hold_wall_density: false,
         wall_geometry: false,
         mirror_wall_pressure: false,
+        pair_band: false,
     };
     /// The corrected model (module doc; default).
     pub const CORRECTED: StressForm = StressForm {
@@ -133,7 +149,79 @@ impl StressForm {
         hold_wall_density: true,
         wall_geometry: true,
         mirror_wall_pressure: false,
+        pair_band: true,
     };
+}
+
+/// The normalisation κ of the pair-averaged band weight ([`StressForm::pair_band`]) for the
+/// colour kernel `kernel` of cutoff `h` and a wall of spacing `s`: the ratio of the
+/// contact-line force with the weight `½(χ_i + χ_j)` per cross-phase pair to the force with
+/// each particle's own `χ_i`, which integrates to the wall-tension jump exactly (`∫χ dd = D/2`).
+///
+/// Evaluated on the simple cubic (square) lattice of spacing s filling the half-space above a
+/// flat wall, split by a plane interface normal to the wall: a particle in row k at height
+/// `(k + ½)s` has `χ_k = (1 − (k + ½)s/D)₊`, `D = h − s`, and its tangential corrected
+/// gradient is `(L⁻¹g)_x = g_x / L_xx(k)` (L is diagonal there by symmetry). The two weights
+/// differ only in how rows of unequal χ share a pair: `½(χ_k + χ_k')` against `χ_k`, and the
+/// rows nearest the wall, with the smallest L_xx, have the largest χ, so κ < 1 (0.954 for the
+/// quintic kernel with h = 3s in 2-D). It depends only on the kernel, h/s and the dimension
+/// (the ratio is the same for every angle of the interface: docs/wetting.md §5.5).
+pub fn pair_band_normalisation(kernel: crate::kernel::KernelFn, h: f64, s: f64) -> f64 {
+    let dim = kernel.dim;
+    let depth = h - s;
+    if depth <= 0.0 {
+        return 1.0;
+    }
+    let chi = |k: i64| (1.0 - (k as f64 + 0.5) * s / depth).max(0.0);
+    let reach = (h / s).ceil() as i64 + 1;
+    let lateral: Vec<i64> = if dim == 3 {
+        (-reach..=reach).collect()
+    } else {
+        vec![0]
+    };
+    // L_xx of a particle in row k: every fluid site of the half-space within h
+    let l_xx = |k: i64| {
+        let mut l = 0.0;
+        for dk in -k..=reach {
+            for dm in -reach..=reach {
+                for &dl in &lateral {
+                    let (rx, ry, rz) = (dm as f64 * s, dk as f64 * s, dl as f64 * s);
+                    let r = (rx * rx + ry * ry + rz * rz).sqrt();
+                    if r > 0.0 {
+                        l += -kernel.f(r, h) * rx * rx;
+                    }
+                }
+            }
+        }
+        l * s.powi(dim as i32)
+    };
+    let (mut own, mut pair) = (0.0, 0.0);
+    // particles of phase a at x = −(m + ½)s in the band rows, partners of phase b at
+    // x = (m' + ½)s in every row within reach
+    let mut k = 0;
+    while chi(k) > 0.0 {
+        let lk = l_xx(k);
+        for m in 0..reach {
+            for mb in 0..reach {
+                for kb in (k - reach).max(0)..=k + reach {
+                    for &dl in &lateral {
+                        let rx = -(m as f64 + 0.5) * s - (mb as f64 + 0.5) * s;
+                        let (ry, rz) = ((k - kb) as f64 * s, dl as f64 * s);
+                        let r = (rx * rx + ry * ry + rz * rz).sqrt();
+                        let q = -kernel.f(r, h) * rx / lk;
+                        own += chi(k) * q;
+                        pair += 0.5 * (chi(k) + chi(kb)) * q;
+                    }
+                }
+            }
+        }
+        k += 1;
+    }
+    if own == 0.0 {
+        1.0
+    } else {
+        pair / own
+    }
 }
 
 /// Largest number of types the per-interface stress supports (one accumulator per type).
@@ -196,6 +284,26 @@ pub fn young_angle_deg(alpha_gd: f64, alpha_gw: f64, alpha_dw: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::physics::surface;
+
+    /// κ of the pair-averaged band weight on the lattice: the static cap of
+    /// `tests/wetting.rs::contact_line_force_integrates_to_young` measures, with the pair
+    /// weight and no κ, a contact-line force 4.597 % below α cos θ at every angle (30°–160°,
+    /// nx = 40, quintic, h = 3s), so κ must be 0.95403 to 10⁻⁴ (the lattice sum and the cap's
+    /// particle sum are the same sum when the kink of χ falls between rows). Independent of
+    /// the spacing's scale; below 1 in 3-D too.
+    #[test]
+    fn pair_band_normalisation_is_the_lattice_ratio() {
+        use crate::kernel::Kernel;
+        let k2 = Kernel::Quintic.in_dim(2);
+        let kappa = pair_band_normalisation(k2, 3.0, 1.0);
+        assert!((kappa - 0.95403).abs() < 1e-4, "{kappa}");
+        let scaled = pair_band_normalisation(k2, 3.0 / 121.0, 1.0 / 121.0);
+        assert!((scaled - kappa).abs() < 1e-12);
+        let k3 = pair_band_normalisation(Kernel::Quintic.in_dim(3), 3.0, 1.0);
+        assert!(k3 > 0.8 && k3 < 1.0, "{k3}");
+        // no band (h ≤ s): nothing to normalise
+        assert_eq!(pair_band_normalisation(k2, 1.0, 1.0), 1.0);
+    }
 
     #[test]
     fn reference_form_is_hu_adams_stress() {
