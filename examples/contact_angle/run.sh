@@ -27,6 +27,7 @@ fi
     --title "droplet shape, case $icase, nx = $nx" -o "$dname/rg.png" > /dev/null
 echo
 grep -E '^# (mean over|still moving)' "$dname/angle.dat" || tail -n 1 "$dname/angle.dat"
-echo "outputs in $here/$dname:"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
+echo "outputs in $out:"
 echo "  dump*.dat (every 100 steps; OVITO/VMD read them), rg.dat (time, Rg, aspect), droplet.dat (initial state)"
 echo "  droplet.gif (animation), final.png (last frame), angle.dat + angle.png (contact angle per frame), rg.png"

@@ -30,6 +30,7 @@ awk '!/^#/ { d = $2 - $3; if (d < 0) d = -d; if (d > m) { m = d; xm = $1 } }
     --xlabel "x (m)" --ylabel "e" --title "heat conduction at t = $t_end s, nx = $nx" \
     -o "$dname/profile.png" > /dev/null
 "$lmp" render "$dname"/dump*.dat --color c_e --map bluered -o "$dname/heat.gif" > /dev/null
-echo "outputs in $here/$dname:"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
+echo "outputs in $out:"
 echo "  final.dat (id x e at t = $t_end), profile.dat (x, SPH, exact), dump*.dat (every 20 steps), log.lammps"
 echo "  profile.png (profile against the erf solution), heat.gif (particles coloured by e)"

@@ -28,6 +28,7 @@ awk 'BEGIN { L = 1e-3; F = 1e-4; nu = 1e-6; print "# y vx_sph vx_steady" }
     --xlabel "y (m)" --ylabel "vx (m/s)" --title "reverse Poiseuille flow, ny = $ny" \
     -o "$dname/profile.png" > /dev/null
 "$lmp" render "$dname"/dump*.dat --color vx --map bluewhitered -o "$dname/flow.gif" > /dev/null
-echo "outputs in $here/$dname:"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
+echo "outputs in $out:"
 echo "  vx.av (fix ave/spatial, one bin per particle row), profile.dat (y, SPH, steady), dump*.dat, log.lammps"
 echo "  profile.png (profile against the steady solution), flow.gif (particles coloured by vx)"

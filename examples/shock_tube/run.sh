@@ -31,6 +31,7 @@ awk -v t="$t_end" '!/^#/ { x = $1
     --xlabel "x" --ylabel "rho, u, p" --title "shock tube at t = $t_end (exact: 0.5939, 0.3964, 0.5856, 0.4821)" \
     -o "$dname/profile.png" > /dev/null
 "$lmp" render "$dname"/dump*.dat --color c_rho -o "$dname/tube.gif" > /dev/null
-echo "outputs in $here/$dname:"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
+echo "outputs in $out:"
 echo "  final.dat (id type x rho vx e mass at t = $t_end), profile.dat (x rho vx u p), dump*.dat (every 50 steps), log.lammps"
 echo "  profile.png (density, velocity, pressure against x), tube.gif (particles coloured by density)"

@@ -21,6 +21,7 @@ mkdir -p "$dname"
 "$lmp" plot "$dname/rg.dat" --x 1 --y 2,3 --labels "SPH,circle/sphere of equal size" \
     --xlabel "time (s)" --ylabel "radius of gyration (m)" \
     --title "square to circle, ndim = $ndim, nx = $nx" -o "$dname/rg.png" > /dev/null
-echo "outputs in $here/$dname:"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
+echo "outputs in $out:"
 echo "  dump*.dat (every 100 steps; OVITO/VMD read them), rg.dat (time, Rg, expected Rg), log.lammps"
 echo "  square.gif (animation), final.png (last frame), rg.png (Rg against time)"
