@@ -107,7 +107,7 @@ fn prescribed_angle_is_reached() {
 /// density, so the droplet's weight is balanced by buoyancy (Bond number 0): this checks
 /// that the hydrostatic pressure (ρ g H ≈ 1 across the droplet) does not disturb the wall
 /// model (no blow-up, the angle within 3° of the prescribed one; measured 58.1° at nx = 40,
-/// 58.5° without gravity). The Bond-number test is `bond_number_one_drop_has_the_young_laplace_shape`.
+/// 58.5° without gravity; 59.77° with the pair-averaged band weight of docs/wetting.md §5.5). The Bond-number test is `bond_number_one_drop_has_the_young_laplace_shape`.
 #[test]
 fn prescribed_angle_with_gravity() {
     let case = WettingCase {
@@ -184,7 +184,7 @@ fn from_cap(wall: WallModel, start: f64, radius: f64) -> WettingCase {
 }
 
 /// The angle input at 30°, started as a 45° cap (measured at T = 0.5: 32.5°, still
-/// spreading; equilibrium at nx = 40 23.3°, so 8°).
+/// spreading, 33.89° with the pair-averaged band weight; equilibrium at nx = 40 23.3°, so 8°).
 #[test]
 fn prescribed_30_degrees_from_a_45_degree_cap() {
     const TOL: f64 = 8.0;
@@ -201,7 +201,7 @@ fn prescribed_30_degrees_from_a_45_degree_cap() {
 /// condition on the equilibrium cap's Laplace pressure (density within 1 %: c = 21.5 instead of
 /// the lecture's 10, under which the droplet is 5 % denser than the gas and the angle lands
 /// 4–10° too high: 154.1° here, docs/wetting.md §5.1). Measured at T = 0.5: 147.4°, still
-/// dewetting (+11°/t), so 5°.
+/// dewetting (+11°/t), so 5° (146.30° with the pair-averaged band weight).
 #[test]
 fn prescribed_150_degrees_from_a_135_degree_cap() {
     const TOL: f64 = 5.0;
@@ -222,7 +222,8 @@ fn prescribed_150_degrees_from_a_135_degree_cap() {
 
 /// Pair tensions with another gas–droplet tension, α = 0.5, 0.5, 0.933: Young 150°, reached
 /// from both sides (r = 0.3; measured at T = 0.5: 143.5° from a 135° cap, still dewetting,
-/// and 158.1° from a 165° cap, still spreading; 11° as for the angle input).
+/// and 158.1° from a 165° cap, still spreading; 11° as for the angle input; 143.84° and
+/// 156.45° with the pair-averaged band weight).
 #[test]
 fn pair_tensions_young_150_degrees_from_both_sides() {
     const TOL: f64 = 11.0;

@@ -14,7 +14,8 @@
 //! Tolerance 5° at nx = 48 (R_c/dx = 9.6, h = 3dx): measured with this set-up (T = 0.6,
 //! `wetting_cylinder nx=48 t=0.6 theta=… wall=rings samples=20`) 56.07 ± 0.97° for 60° and
 //! 120.46 ± 1.25° for 120°, and by this test 55.76° and 120.72° (55.90°, 120.55° with the
-//! nearest-particle wall rule, which is exact on rings); the 60° error falls with resolution (−7.4° at nx = 40, −3.9° at
+//! nearest-particle wall rule, which is exact on rings; 55.59° and 122.38° since the
+//! contact-line force's pair-averaged band weight, docs/wetting.md §5.5); the 60° error falls with resolution (−7.4° at nx = 40, −3.9° at
 //! nx = 48, −2.4° at nx = 60), and single lattice snapshots at this resolution are measured
 //! to about ±3° (the analysis' coarse synthetic check), so 5° is the measured error plus its
 //! scatter, not a margin for a model that does nothing: a droplet that kept its initial 90°
@@ -115,7 +116,8 @@ fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool) -> f64 {
 ///
 /// Law: Young's angle, the input θ, on a flat wall (the circle fit in the wall's frame, from
 /// the wall's volume surface). Tolerance 4° at nx = 40 (T = 0.6, 10 samples): measured
-/// 58.06° and 121.53° (errors −1.9°, +1.5°). This start reaches 62.6° / 122.5° at nx = 60 and
+/// 58.06° and 121.53° (errors −1.9°, +1.5°; 59.11° and 121.06° since the pair-averaged band
+/// weight of the contact-line force, docs/wetting.md §5.5). This start reaches 62.6° / 122.5° at nx = 60 and
 /// 63.8° (60°) at nx = 121 (docs/wetting-curved.md), because the staircase pins the contact
 /// line (at nx = 60 a 60° droplet stays at 53.9° from a 50° cap and at 62.7° from a 70° one),
 /// so 4° is the measured error at this resolution plus that spread, not a 2° target. The
