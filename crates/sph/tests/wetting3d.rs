@@ -12,7 +12,8 @@
 //!
 //! Tolerance 6°: at this resolution the 3-D droplet settles 2–5° below Young from either side
 //! (docs/wetting.md, "3-D": 55.0°/56.3° for 60° and 117.4°/118.0° for 120° at nx = 30 in the
-//! full box; 56.6° from 75° and 119.8° from 135° here), the sphere fit itself errs by up to 2° on lattice caps of
+//! full box; 56.6° from 75° and 119.8° from 135° here; 57.61° and 120.13° with the pair-averaged band
+//! weight of docs/wetting.md §5.5), the sphere fit itself errs by up to 2° on lattice caps of
 //! this size (meniscus-analysis `contact_angle_3d` tests), and the window mean scatters by
 //! ±1°. So the test guards the 3-D path at this resolution against regressions of more than
 //! about 2°; it does not show Young to better than that (nor do the nx = 45 runs of the
@@ -85,7 +86,7 @@ fn sessile_droplet_3d_reaches_young() {
 /// option) removes the 3-D bias towards wetting: the same case as
 /// [`sessile_droplet_3d_reaches_young`], 90° from a 105° cap and 60° from a 75° cap. Law:
 /// Young (at 90° the wall tensions are equal and the equilibrium is the hemisphere).
-/// Measured 90.98° and 59.16° (with the wall's own pressure, the default: 56.62° at 60°, and
+/// Measured 90.98° and 59.16° (59.52° with the pair-averaged band weight; with the wall's own pressure, the default: 56.62° at 60°, and
 /// 87.0° at 90° in the full box, docs/wetting.md §5.3). Tolerance 3°: the sphere fit errs by up
 /// to 1.9° on lattice caps of this size and the window mean scatters by about ±1°; the
 /// default's 3.4° miss at 60° fails it, so the test shows what the option changes. 120° is
