@@ -231,20 +231,23 @@ fn particle<I: Iterator<Item = (usize, f64)>>(
 }
 
 /// [`pair_band_normalisation`] of the quintic colour kernel for cutoff `h`, wall spacing `s`
-/// and dimension `dim`, kept per thread for the last arguments (a wall's particles share
-/// them; the lattice sum costs some hundred kernel evaluations).
+/// and dimension `dim`, kept per thread for the last ratio h/s (a wall's particles share it;
+/// the lattice sum costs some hundred kernel evaluations). κ depends on h/s only, which is
+/// rounded to 10⁻⁶ for the key: the frame's spacing is a weighted mean whose last bits
+/// differ from particle to particle.
 fn pair_band_kappa(h: f64, s: f64, dim: usize) -> f64 {
     thread_local! {
-        static LAST: std::cell::Cell<(u64, u64, usize, f64)> =
-            const { std::cell::Cell::new((0, 0, 0, 1.0)) };
+        static LAST: std::cell::Cell<(i64, usize, f64)> =
+            const { std::cell::Cell::new((0, 0, 1.0)) };
     }
+    let key = (h / s * 1e6).round() as i64;
     LAST.with(|last| {
-        let (hb, sb, d, kappa) = last.get();
-        if (hb, sb, d) == (h.to_bits(), s.to_bits(), dim) {
+        let (k, d, kappa) = last.get();
+        if (k, d) == (key, dim) {
             return kappa;
         }
-        let kappa = pair_band_normalisation(Kernel::Quintic.in_dim(dim), h, s);
-        last.set((h.to_bits(), s.to_bits(), dim, kappa));
+        let kappa = pair_band_normalisation(Kernel::Quintic.in_dim(dim), key as f64 * 1e-6, 1.0);
+        last.set((key, dim, kappa));
         kappa
     })
 }

@@ -430,7 +430,7 @@ fn right_half_force_of(
 #[test]
 fn contact_line_force_integrates_to_young() {
     let nx = 40;
-    for theta in [30.0f64, 60.0, 120.0, 150.0] {
+    for theta in [30.0f64, 45.0, 60.0, 120.0, 135.0, 150.0, 160.0] {
         let at_90 = right_half_force(nx, 90.0, theta);
         let cl = right_half_force(nx, theta, theta) - at_90;
         let want = theta.to_radians().cos();
