@@ -173,21 +173,9 @@ fn main() {
     let samples = num("samples", 20.0) as u64;
     let (wall, young) = common::wall_model(&kv);
     let gd = num("gd", 1.0);
-    let start_angle = match kv.get("start").map(String::as_str) {
-        None | Some("cap") => Some(young),
-        Some("disc") => None,
-        Some(a) => Some(a.parse::<f64>().expect("start=disc|cap|ANGLE")),
-    };
+    let start_angle = common::start_angle(&kv, young, "cap");
     let radius = num("r", 0.1875);
-    let c0 = match kv.get("c").map(String::as_str) {
-        Some("auto") => {
-            let r_eq = cases::cap_of_half_disc_area(radius, young).0;
-            cases::laplace_sound_speed(gd, r_eq, 1.0, 0.01, 2)
-                .max(cases::interface_sound_speed(gd, 1.0 / nx as f64, 1.0))
-                .max(10.0)
-        }
-        _ => num("c", 10.0),
-    };
+    let c0 = common::sound_speed(&kv, nx, wall, young);
     let case = WettingCase {
         wall,
         radius,

@@ -24,7 +24,7 @@ mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use meniscus_analysis::sessile::fit_droplet_profile;
-use sph::cases::{self, WallModel, WettingCase};
+use sph::cases::{self, WettingCase};
 use sph::*;
 
 fn main() {
@@ -37,33 +37,14 @@ fn main() {
     let gd = num("gd", 1.0);
     let (wall, young) = common::wall_model(&kv);
     let start = kv.get("start").cloned().unwrap_or_else(|| "disc".into());
-    let start_angle = match start.as_str() {
-        "disc" => None,
-        "cap" => Some(young),
-        a => Some(a.parse::<f64>().expect("start=disc|cap|ANGLE")),
-    };
+    let start_angle = common::start_angle(&kv, young, "disc");
     let case = WettingCase {
         wall,
         reference: form == "ref",
         gravity: num("g", 0.0),
         weightless_gas: num("weightless", 0.0) != 0.0,
         radius: num("r", 0.1875),
-        // c=auto: Morris's condition on the Laplace pressure of the equilibrium cap
-        // (δ = `delta`, default 1 %) and the interface-stress condition at this spacing for the
-        // largest tension, never below the lecture's 10
-        c0: match kv.get("c").map(String::as_str) {
-            Some("auto") => {
-                let r_eq = cases::cap_of_half_disc_area(num("r", 0.1875), young).0;
-                let amax = match wall {
-                    WallModel::Tensions { gd, gw, dw } => gd.max(gw).max(dw),
-                    WallModel::Angle { gd, .. } => gd,
-                };
-                cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.01), 2)
-                    .max(cases::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
-                    .max(10.0)
-            }
-            _ => num("c", 10.0),
-        },
+        c0: common::sound_speed(&kv, nx, wall, young),
         start_angle,
         ..WettingCase::default()
     };

@@ -55,6 +55,35 @@ pub fn wall_model(kv: &Args) -> (sph::cases::WallModel, f64) {
     }
 }
 
+/// The initial shape of the wetting examples' droplet: `start=disc` (the lecture's half-disc,
+/// `None`), `cap` (a cap at Young's angle) or an angle in degrees; `default` when not given.
+pub fn start_angle(kv: &Args, young: f64, default: &str) -> Option<f64> {
+    match kv.get("start").map_or(default, String::as_str) {
+        "disc" => None,
+        "cap" => Some(young),
+        a => Some(a.parse::<f64>().expect("start=disc|cap|ANGLE")),
+    }
+}
+
+/// The sound speed of the wetting examples: `c=C`, or `c=auto`, Morris's condition on the
+/// Laplace pressure of the equilibrium cap (density within `delta`, default 1 %) and the
+/// interface-stress condition at this spacing for the largest tension, never below the
+/// lecture's 10; default 10.
+pub fn sound_speed(kv: &Args, nx: usize, wall: sph::cases::WallModel, young: f64) -> f64 {
+    use sph::cases::{self, WallModel};
+    if kv.get("c").map(String::as_str) != Some("auto") {
+        return kv.num("c", 10.0);
+    }
+    let r_eq = cases::cap_of_half_disc_area(kv.num("r", 0.1875), young).0;
+    let (gd, amax) = match wall {
+        WallModel::Tensions { gd, gw, dw } => (gd, gd.max(gw).max(dw)),
+        WallModel::Angle { gd, .. } => (gd, gd),
+    };
+    cases::laplace_sound_speed(gd, r_eq, 1.0, kv.num("delta", 0.01), 2)
+        .max(cases::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
+        .max(10.0)
+}
+
 /// Advances `sim` by `n_steps` steps in chunks of `per` (the first chunk through `run`, which
 /// sets up; the others step by step, as one run) and calls `sample` after each chunk.
 pub fn in_chunks(
