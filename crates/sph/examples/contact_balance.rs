@@ -2,7 +2,8 @@
 //!
 //! `cargo run --release -p sph --example contact_balance -- [key=value ...]` with the
 //! droplet keys of `wetting_scan` (`nx=60 t=1 theta=160 r=0.3 start=cap c=auto samples=20`,
-//! or `gd= gw= dw=` for the pair tensions).
+//! or `gd= gw= dw=` for the pair tensions; `form=particleband` for each particle's own band
+//! weight in the contact-line force, the model up to session 7).
 //!
 //! Law. Take the fluid right of the droplet's axis: its boundary is the axis, the periodic
 //! seam (gas only) and the walls, which push only along their normal. In the continuum its
@@ -41,6 +42,9 @@ use std::collections::HashMap;
 /// (with the velocities zeroed when `at_rest`).
 fn right_half_fx(sim: &Simulation, nx: usize, case: &WettingCase, axis: f64, at_rest: bool) -> f64 {
     let (mut probe, _) = cases::wetting(nx, case);
+    // the running simulation's stress form (`form=particleband`)
+    let form = sim.forcefield.as_ref().unwrap().stress_form();
+    probe.forcefield.as_mut().unwrap().set_stress_form(form);
     let p = &sim.particles;
     let index: HashMap<_, _> = (0..p.n_local()).map(|i| (p.id[i], i)).collect();
     {
@@ -64,7 +68,13 @@ fn right_half_fx(sim: &Simulation, nx: usize, case: &WettingCase, axis: f64, at_
 /// `static=1`: the lattice cap at rest (`start`), with the droplet's pressure raised by the
 /// Laplace jump α_gd/R through its EOS (p = c²(ρ − p_b), p_b = −Δp/c² for the droplet only;
 /// ρ = 1 everywhere on the lattice), evaluated once with the tensions and without them.
-fn static_balance(nx: usize, case: &WettingCase, no_tension: &WettingCase, theta_cap: f64) {
+fn static_balance(
+    nx: usize,
+    case: &WettingCase,
+    no_tension: &WettingCase,
+    theta_cap: f64,
+    form: StressForm,
+) {
     let dx = 1.0 / nx as f64;
     let axis = 0.5 * (1.0 + 6.0 * dx);
     let (big_r, _) = cases::cap_of_half_disc_area(case.radius, theta_cap);
@@ -76,6 +86,7 @@ fn static_balance(nx: usize, case: &WettingCase, no_tension: &WettingCase, theta
     let eval = |c: &WettingCase, jump: f64| {
         let (mut sim, _) = cases::wetting(nx, c);
         let ff = sim.forcefield.as_mut().unwrap();
+        ff.set_stress_form(form);
         let coeff = Coeff::TaitWaterMultiphase {
             rho0: 1.0,
             c0: c.c0,
@@ -176,6 +187,15 @@ fn main() {
     let start_angle = common::start_angle(&kv, young, "cap");
     let radius = num("r", 0.1875);
     let c0 = common::sound_speed(&kv, nx, wall, young);
+    // `form=particleband`: each particle's own band weight (the model up to session 7)
+    let form = match kv.get("form").map(String::as_str) {
+        None | Some("corr") => StressForm::CORRECTED,
+        Some("particleband") => StressForm {
+            pair_band: false,
+            ..StressForm::CORRECTED
+        },
+        Some(f) => panic!("unknown form {f} (corr|particleband)"),
+    };
     let case = WettingCase {
         wall,
         radius,
@@ -198,10 +218,11 @@ fn main() {
         ..case
     };
     if kv.has("static") {
-        static_balance(nx, &case, &no_tension, start_angle.unwrap_or(90.0));
+        static_balance(nx, &case, &no_tension, start_angle.unwrap_or(90.0), form);
         return;
     }
     let (mut sim, ylo) = cases::wetting(nx, &case);
+    sim.forcefield.as_mut().unwrap().set_stress_form(form);
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
     let axis = 0.5 * (1.0 + 6.0 * dx);
