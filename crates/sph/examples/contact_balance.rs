@@ -36,7 +36,6 @@ mod common;
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use sph::cases::{self, WallModel, WettingCase};
 use sph::*;
-use std::collections::HashMap;
 
 /// The x-force summed over the fluid right of `axis`, of `sim`'s state evaluated under `case`
 /// (with the velocities zeroed when `at_rest`).
@@ -45,19 +44,7 @@ fn right_half_fx(sim: &Simulation, nx: usize, case: &WettingCase, axis: f64, at_
     // the running simulation's stress form (`form=particleband`)
     let form = sim.forcefield.as_ref().unwrap().stress_form();
     probe.forcefield.as_mut().unwrap().set_stress_form(form);
-    let p = &sim.particles;
-    let index: HashMap<_, _> = (0..p.n_local()).map(|i| (p.id[i], i)).collect();
-    {
-        let q = &mut probe.particles;
-        for k in 0..q.n_local() {
-            let i = index[&q.id[k]];
-            q.x[k] = p.x[i];
-            q.v[k] = if at_rest { DVec3::ZERO } else { p.v[i] };
-            q.rho[k] = p.rho[i];
-        }
-    }
-    probe.invalidate();
-    probe.setup(&mut NoHooks).unwrap();
+    common::set_up_probe(&mut probe, sim, at_rest);
     let q = &probe.particles;
     (0..q.n_local())
         .filter(|&k| q.kind[k] != 3 && q.x[k].x > axis)

@@ -153,28 +153,10 @@ fn build(s: &Setup) -> Simulation {
 fn forces(sim: &Simulation, s: &Setup, alpha: f64, eta: f64) -> Vec<DVec3> {
     // a fresh set-up of the same particles (same ids), given the current state
     let mut probe = build_with(s, alpha, eta);
-    let p = &sim.particles;
-    let mut index = std::collections::HashMap::new();
-    for i in 0..p.n_local() {
-        index.insert(p.id[i], i);
-    }
-    {
-        let q = &mut probe.particles;
-        for k in 0..q.n_local() {
-            let i = index[&q.id[k]];
-            q.x[k] = p.x[i];
-            q.v[k] = p.v[i];
-            q.rho[k] = p.rho[i];
-        }
-    }
-    probe.invalidate();
-    // set-up takes ṽ = v (fix meso), which the viscous term reads
-    probe.setup(&mut NoHooks).unwrap();
-    // the probe keeps the particles in its own order (sorted by cell): map back by id
-    let mut f = vec![DVec3::ZERO; p.n_local()];
-    let q = &probe.particles;
-    for k in 0..q.n_local() {
-        f[index[&q.id[k]]] = q.f[k];
+    let order = common::set_up_probe(&mut probe, sim, false);
+    let mut f = vec![DVec3::ZERO; sim.particles.n_local()];
+    for (k, &i) in order.iter().enumerate() {
+        f[i] = probe.particles.f[k];
     }
     f
 }

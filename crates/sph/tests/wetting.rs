@@ -382,18 +382,17 @@ fn rigid_walls_are_detected_from_setforce() {
 /// x-force on the fluid right of the droplet's axis after the set-up's force evaluation (the
 /// particles at rest: no viscous force; uniform density on the lattice: no pressure force).
 fn right_half_force(nx: usize, theta_model: f64, theta_cap: f64) -> f64 {
-    right_half_force_of(nx, theta_model, theta_cap, None, |_| true)
+    right_half_forces(nx, theta_model, theta_cap, None)[1]
 }
 
-/// [`right_half_force`] over the fluid particles whose type `keep` accepts, with the stress
-/// form `form` (default: the case's).
-fn right_half_force_of(
+/// [`right_half_force`] of the droplet's particles and of all fluid particles, `[droplet,
+/// all]`, with the stress form `form` (default: the case's).
+fn right_half_forces(
     nx: usize,
     theta_model: f64,
     theta_cap: f64,
     form: Option<StressForm>,
-    keep: impl Fn(u32) -> bool,
-) -> f64 {
+) -> [f64; 2] {
     let case = WettingCase {
         wall: WallModel::Angle {
             theta: theta_model,
@@ -409,10 +408,14 @@ fn right_half_force_of(
     sim.setup(&mut NoHooks).unwrap();
     let p = &sim.particles;
     let axis = 0.5 * (1.0 + 6.0 / nx as f64);
-    (0..p.n_local())
-        .filter(|&i| p.kind[i] != 3 && keep(p.kind[i]) && p.x[i].x > axis)
-        .map(|i| p.f[i].x)
-        .sum()
+    let mut sums = [0.0; 2];
+    for i in (0..p.n_local()).filter(|&i| p.kind[i] != 3 && p.x[i].x > axis) {
+        if p.kind[i] == 2 {
+            sums[0] += p.f[i].x;
+        }
+        sums[1] += p.f[i].x;
+    }
+    sums
 }
 
 /// Young's balance, integrated: the contact-line force summed over one contact is
@@ -458,14 +461,12 @@ fn contact_line_force_integrates_to_young() {
 #[test]
 fn both_sides_carry_half_of_the_contact_line_force() {
     let nx = 40;
-    let drop = |k: u32| k == 2;
     for theta in [30.0f64, 60.0, 120.0, 150.0, 160.0] {
+        // the contact-line force on the droplet's particles over that on all fluid particles
         let share = |form: StressForm| {
-            let cl = |keep: &dyn Fn(u32) -> bool| {
-                right_half_force_of(nx, theta, theta, Some(form), keep)
-                    - right_half_force_of(nx, 90.0, theta, Some(form), keep)
-            };
-            cl(&drop) / cl(&|_| true)
+            let at_theta = right_half_forces(nx, theta, theta, Some(form));
+            let at_90 = right_half_forces(nx, 90.0, theta, Some(form));
+            (at_theta[0] - at_90[0]) / (at_theta[1] - at_90[1])
         };
         let pair = share(StressForm::CORRECTED);
         let own = share(StressForm {

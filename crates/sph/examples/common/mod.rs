@@ -84,6 +84,28 @@ pub fn sound_speed(kv: &Args, nx: usize, wall: sph::cases::WallModel, young: f64
         .max(10.0)
 }
 
+/// Sets up `probe` (a fresh build of the same particles, same ids) with the positions,
+/// densities and velocities of `state` (velocities zero when `at_rest`: no viscous force),
+/// so that its forces are those of `state` under the probe's physics. Returns, for each of
+/// the probe's particles, its index in `state` (the probe sorts its particles by cell).
+pub fn set_up_probe(probe: &mut Simulation, state: &Simulation, at_rest: bool) -> Vec<usize> {
+    let p = &state.particles;
+    let index: HashMap<_, _> = (0..p.n_local()).map(|i| (p.id[i], i)).collect();
+    let q = &mut probe.particles;
+    let order: Vec<usize> = (0..q.n_local()).map(|k| index[&q.id[k]]).collect();
+    for (k, &i) in order.iter().enumerate() {
+        q.x[k] = p.x[i];
+        q.v[k] = if at_rest { sph::DVec3::ZERO } else { p.v[i] };
+        q.rho[k] = p.rho[i];
+    }
+    probe.invalidate();
+    // set-up takes ṽ = v (fix meso), which the viscous term reads
+    probe.setup(&mut NoHooks).unwrap();
+    // set-up may have sorted the particles again
+    let q = &probe.particles;
+    (0..q.n_local()).map(|k| index[&q.id[k]]).collect()
+}
+
 /// Advances `sim` by `n_steps` steps in chunks of `per` (the first chunk through `run`, which
 /// sets up; the others step by step, as one run) and calls `sample` after each chunk.
 pub fn in_chunks(
