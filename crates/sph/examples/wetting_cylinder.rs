@@ -5,8 +5,8 @@
 //! `nx=60 t=1.0 samples=20` and the wall model `theta=60` (angle input, `sph/contactangle`,
 //! with `gd=1`) or `gd=1 gw=1 dw=0.5` (pair tensions; used when `theta` is absent);
 //! `start=90` (angle of the initial droplet circle), `rc=0.2` (cylinder radius), `c=10`
-//! (sound speed), `wall=square|rings` (wall particles on the lattice sites inside the disc, or
-//! on concentric rings: a smooth wall surface), `form=ref` (the reference's stress), `dump=DIR` (write `x y type` of every
+//! (sound speed), `wall=square|rows` (wall particles on the lattice sites inside the wall, or
+//! on rows that follow its surface, concentric rings on the cylinder: a smooth wall surface), `form=ref` (the reference's stress), `dump=DIR` (write `x y type` of every
 //! particle at each sample to DIR/sNNN.txt).
 //!
 //! Prints at each sample: the angle of the circle fitted to the whole droplet–gas interface
@@ -17,7 +17,7 @@
 //! `geom=tilted lx=2 ly=1`: instead of the cylinder, a half-disc droplet on a flat lattice-cut
 //! wall along the box diagonal, tilted by atan(ly/lx) (measured with the flat-wall analysis
 //! in the wall's frame, whose surface line is the wall's volume surface, `TiltedGeometry::surface`).
-//! There `start=Θ` starts from the cap of the half-disc's area at Θ (default: the half-disc).
+//! There `r=0.1875` is the half-disc's radius and `start=Θ` starts from the cap of the half-disc's area at Θ (default: the half-disc).
 //! `mirror=1`: the wall pushes with the fluid's own pressure
 //! (`StressForm::mirror_wall_pressure`). `walls=nearest`: the wall normal and distance from
 //! the nearest wall particles (the rule
@@ -142,11 +142,7 @@ fn main() {
         cylinder_radius: num("rc", 0.2),
         start_angle: num("start", 90.0),
         c0: num("c", 10.0),
-        wall_lattice: match kv.get("wall").map(String::as_str) {
-            None | Some("square") => WallLattice::Square,
-            Some("rings") => WallLattice::Rings,
-            Some(w) => panic!("unknown wall {w} (square|rings)"),
-        },
+        wall_lattice: wall_lattice(&kv),
         ..CylinderCase::default()
     };
     let dump = kv.get("dump").cloned();
@@ -285,6 +281,16 @@ fn main() {
     );
 }
 
+/// `wall=square` (default: the lattice sites inside the wall) or `wall=rows` (rows that
+/// follow its surface; `rings` is the same on the cylinder).
+fn wall_lattice(kv: &common::Args) -> WallLattice {
+    match kv.get("wall").map(String::as_str) {
+        None | Some("square") => WallLattice::Square,
+        Some("rows" | "rings") => WallLattice::Rows,
+        Some(w) => panic!("unknown wall={w} (square|rows)"),
+    }
+}
+
 /// `walls=geometry` (default: the wall normal and distance from the wall particles'
 /// geometry) or `walls=nearest` (from the nearest wall particles, the rule before the wall
 /// geometry); returns the name.
@@ -331,7 +337,8 @@ fn tilted(
         box_size,
         c0,
         start_angle: kv.get("start").map(|a| a.parse().expect("start=ANGLE")),
-        ..TiltedCase::default()
+        wall_lattice: wall_lattice(kv),
+        radius: kv.num("r", TiltedCase::default().radius),
     };
     let (mut sim, geo) = droplet_on_tilted_wall(nx, &case);
     let walls = set_wall_rule(&mut sim, kv);

@@ -16,7 +16,8 @@
 //! time step; default the lecture's p_b = 0, p = ρc²), `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
-//! Young's angle; or a cap at ANGLE degrees).
+//! Young's angle; or a cap at ANGLE degrees), `pitch=1` (the wall particles' spacing along
+//! the wall in units of dx, `WettingCase::wall_pitch`; 1 is the lattice).
 //! Prints, at each sample, the angle from the circle fit and from 2 atan(2H/W), the largest and
 //! RMS fluid speeds, and the lowest gas density within 2h of a contact point; at the end the
 //! means over the second half of the run.
@@ -46,6 +47,7 @@ fn main() {
         radius: num("r", 0.1875),
         c0: common::sound_speed(&kv, nx, wall, young),
         start_angle,
+        wall_pitch: num("pitch", 1.0),
         ..WettingCase::default()
     };
     let case = match kv.get("pbg").map(String::as_str) {

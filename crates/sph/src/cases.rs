@@ -196,6 +196,12 @@ pub struct WettingCase {
     /// the lattice is periodic; a smaller box saves particles where the droplet's base leaves
     /// room. Not used in 2-D, whose box is the lecture's 1 + 6dx.
     pub side: f64,
+    /// Spacing of the wall's particles along the wall, in units of dx (default: 1, the wall
+    /// on the lattice sites, as the lecture's script builds it). Another value puts each of the
+    /// wall's rows (at the lattice's heights) on a grid of `round(side/(pitch·dx))` sites per
+    /// lateral axis, with the mass of its area: a wall whose corrugation is not in step with
+    /// the fluid's lattice.
+    pub wall_pitch: f64,
 }
 
 impl Default for WettingCase {
@@ -216,6 +222,7 @@ impl Default for WettingCase {
             dim: 2,
             fluid_height: 1.0,
             side: 1.0,
+            wall_pitch: 1.0,
         }
     }
 }
@@ -317,10 +324,19 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         None => (case.radius, 0.0),
         Some(theta) => cap_of_half_ball(case.radius, theta, dim),
     };
+    let on_lattice = case.wall_pitch == 1.0;
+    let mut wall_heights = Vec::new();
     for x in lat.points(domain.lo, domain.hi, dim, [false; 3]) {
         let height = x[up];
         let lateral2: f64 = (0..up).map(|k| (x[k] - centre).powi(2)).sum();
         let kind = if height < ylo || height > yhi {
+            if !on_lattice {
+                // the wall's rows are placed below, at the lattice's heights
+                if !wall_heights.contains(&height) {
+                    wall_heights.push(height);
+                }
+                continue;
+            }
             3
         } else if lateral2 + (height - ylo - yc).powi(2) <= rc.powi(2) {
             2
@@ -331,6 +347,26 @@ pub fn wetting(nx: usize, case: &WettingCase) -> (Simulation, f64) {
         p.rho = 1.0;
         p.mass = dx.powi(dim as i32);
         sim.add_particle(p).expect("valid particle");
+    }
+    if !on_lattice {
+        assert!(case.wall_pitch > 0.0, "wall pitch {}", case.wall_pitch);
+        let m = (side / (case.wall_pitch * dx)).round().max(1.0) as usize;
+        let step = side / m as f64;
+        let sites = if dim == 3 { m * m } else { m };
+        for &height in &wall_heights {
+            for k in 0..sites {
+                let mut x = DVec3::ZERO;
+                x[0] = (k % m) as f64 * step + 0.5 * step;
+                if dim == 3 {
+                    x[1] = (k / m) as f64 * step + 0.5 * step;
+                }
+                x[up] = height;
+                let mut p = ParticleInit::new(x, 3, 0);
+                p.rho = 1.0;
+                p.mass = dx * step.powi(dim as i32 - 1);
+                sim.add_particle(p).expect("valid particle");
+            }
+        }
     }
     group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
     let weighed = if case.weightless_gas {
@@ -559,4 +595,69 @@ pub fn square_to_sphere(nx: usize, dim: usize) -> Simulation {
         timestep::acoustic(dx, 10.0),
     ]);
     sim
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A wall out of step with the lattice (`wall_pitch`): the same fluid sites and droplet,
+    /// the wall's rows at the lattice's heights with `round(side/(pitch·dx))` particles each,
+    /// spaced evenly along the periodic side, and the lattice wall's total mass.
+    #[test]
+    fn wall_pitch_moves_only_the_wall_particles() {
+        let nx = 40;
+        for dim in [2, 3] {
+            let base = WettingCase {
+                dim,
+                fluid_height: if dim == 3 { 0.5 } else { 1.0 },
+                ..WettingCase::default()
+            };
+            let (a, ya) = wetting(nx, &base);
+            let pitched = WettingCase {
+                wall_pitch: 0.93,
+                ..base
+            };
+            let (b, yb) = wetting(nx, &pitched);
+            assert_eq!(ya, yb);
+            let split = |sim: &Simulation| {
+                let p = &sim.particles;
+                let mut fluid = Vec::new();
+                let (mut mass, mut heights) = (0.0, Vec::new());
+                let mut wall = Vec::new();
+                for i in 0..p.n_local() {
+                    if p.kind[i] == 3 {
+                        mass += p.mass[i];
+                        heights.push(p.x[i][dim - 1]);
+                        wall.push(p.x[i]);
+                    } else {
+                        fluid.push((p.kind[i], p.x[i].to_array().map(|c| (c * 1e9) as i64)));
+                    }
+                }
+                fluid.sort();
+                heights.sort_by(f64::total_cmp);
+                heights.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
+                (fluid, mass, heights, wall)
+            };
+            let (fa, ma, ha, _) = split(&a);
+            let (fb, mb, hb, wb) = split(&b);
+            assert_eq!(fa, fb, "{dim}-D: the fluid moved");
+            assert!(
+                (mb / ma - 1.0).abs() < 1e-12,
+                "{dim}-D wall mass {mb} against {ma}"
+            );
+            assert_eq!(ha, hb, "{dim}-D: the rows' heights");
+            let side = a.domain.hi.x - a.domain.lo.x;
+            let m = (side / (0.93 / nx as f64)).round() as usize;
+            assert_eq!(wb.len(), ha.len() * m.pow(dim as u32 - 1));
+            let step = side / m as f64;
+            for x in &wb {
+                let k = x.x / step - 0.5;
+                assert!(
+                    (k - k.round()).abs() < 1e-9,
+                    "{dim}-D: {x:?} off the wall's grid"
+                );
+            }
+        }
+    }
 }

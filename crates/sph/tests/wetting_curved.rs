@@ -36,7 +36,7 @@ use sph::*;
 fn angle(nx: usize, theta: f64, t_end: f64) -> (f64, f64) {
     let case = CylinderCase {
         wall: WallModel::Angle { theta, gd: 1.0 },
-        wall_lattice: WallLattice::Rings,
+        wall_lattice: WallLattice::Rows,
         ..CylinderCase::default()
     };
     let (mut sim, geo) = droplet_on_cylinder(nx, &case);
@@ -77,13 +77,15 @@ fn prescribed_angle_on_a_cylinder() {
 /// Runs the half-disc droplet on the flat wall cut from the lattice at atan(1/2) = 26.57°
 /// (`cases::cylinder::droplet_on_tilted_wall`, box 2 × 1) with input angle `theta` at `nx` to
 /// `t_end`, with the wall normal and distance from the wall geometry (`geometric`) or from the
-/// nearest wall particles, and returns the mean angle over the second half (10 samples),
+/// nearest wall particles, the wall particles on the lattice sites of the slab or on rows
+/// parallel to it (`wall`), and returns the mean angle over the second half (10 samples),
 /// measured in the wall's frame from its volume surface.
-fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool) -> f64 {
+fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool, wall: WallLattice) -> f64 {
     use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
     use sph::cases::cylinder::{droplet_on_tilted_wall, TiltedCase};
     let case = TiltedCase {
         wall: WallModel::Angle { theta, gd: 1.0 },
+        wall_lattice: wall,
         ..TiltedCase::default()
     };
     let (mut sim, geo) = droplet_on_tilted_wall(nx, &case);
@@ -122,17 +124,38 @@ fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool) -> f64 {
 /// line (at nx = 60 a 60° droplet stays at 53.9° from a 50° cap and at 62.7° from a 70° one),
 /// so 4° is the measured error at this resolution plus that spread, not a 2° target. The
 /// nearest-particle rule, whose distance is 0.4–0.6 dx too small on this wall, gives 137.7°
-/// here (17.7° off), and 39.0° / 142.9° at nx = 60: the test tells the two apart by a factor
+/// here (17.7° off; 138.67° with the pair-averaged band weight), and 39.0° / 142.9° at nx = 60: the test tells the two apart by a factor
 /// of four.
 #[test]
 fn prescribed_angle_on_a_tilted_lattice_wall() {
     const TOL: f64 = 4.0; // nx = 40; see the doc comment
     for theta in [60.0, 120.0] {
-        let got = tilted_angle(40, theta, 0.6, true);
+        let got = tilted_angle(40, theta, 0.6, true, WallLattice::Square);
         println!("tilted lattice wall, prescribed {theta}°: measured {got:.2}°");
         assert!((got - theta).abs() < TOL, "{got} vs {theta}");
     }
-    let old = tilted_angle(40, 120.0, 0.6, false);
+    let old = tilted_angle(40, 120.0, 0.6, false, WallLattice::Square);
     println!("tilted lattice wall, nearest-particle rule, prescribed 120°: measured {old:.2}°");
     assert!(old - 120.0 > 3.0 * TOL, "the nearest rule gave {old}");
+}
+
+/// The contact angle as an input on a flat wall tilted by 26.57° whose particles lie on rows
+/// parallel to it (`WallLattice::Rows`: a smooth wall surface, the fluid still on the square
+/// lattice), from the half-disc (90°).
+///
+/// Law: Young's angle, the input θ, on a flat wall, measured as in
+/// `prescribed_angle_on_a_tilted_lattice_wall`. Tolerance 3° at nx = 40 (T = 0.6, 10 samples):
+/// measured 58.48° and 120.34°; the window's standard deviation is about 0.5–1° at this
+/// resolution, and the 60° error is a resolution error (on this wall it falls to −0.98° at
+/// nx = 60 and −0.04° at nx = 121, docs/wetting-curved.md §7). A droplet that kept its start
+/// would miss by 30°. On this wall the 120° droplet lands within 0.8° of Young at nx = 60 and
+/// 121 from a cap at 120°, where the lattice-cut wall's staircase holds it 3° low.
+#[test]
+fn prescribed_angle_on_a_tilted_wall_of_rows() {
+    const TOL: f64 = 3.0; // nx = 40; see the doc comment
+    for theta in [60.0, 120.0] {
+        let got = tilted_angle(40, theta, 0.6, true, WallLattice::Rows);
+        println!("tilted wall of rows, prescribed {theta}°: measured {got:.2}°");
+        assert!((got - theta).abs() < TOL, "{got} vs {theta}");
+    }
 }

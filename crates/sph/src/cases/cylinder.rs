@@ -43,19 +43,21 @@ pub struct CylinderCase {
     pub wall_lattice: WallLattice,
 }
 
-/// Where the wall particles of [`droplet_on_cylinder`] sit.
+/// Where the wall particles of [`droplet_on_cylinder`] and [`droplet_on_tilted_wall`] sit
+/// (the fluid is on the square lattice either way).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum WallLattice {
-    /// The square lattice sites inside the disc (as a script's `region cylinder` +
-    /// `create_atoms` builds it): the surface is a staircase whose steps are irregular along
-    /// the circle (default).
+    /// The square lattice sites inside the wall (as a script's `region` + `create_atoms`
+    /// builds it): a cylinder's surface is a staircase whose steps are irregular along the
+    /// circle, a tilted wall's a regular staircase (default).
     #[default]
     Square,
-    /// Concentric rings at radii `R_c − (k + ½)dx`, `k = 0, 1, …` (as deep as the square
-    /// wall), `round(2π r_k/dx)` particles each (staggered by half a spacing from ring to
-    /// ring), mass ρ₀ × the ring area per particle: a wall whose surface is a smooth circle
-    /// (the fluid stays on the square lattice).
-    Rings,
+    /// Rows that follow the wall's surface, about dx apart and as deep as the square wall,
+    /// staggered by half a spacing from row to row, mass ρ₀ × the area per particle: a wall
+    /// whose surface is smooth. On the cylinder, concentric rings at radii
+    /// `R_c − (k + ½)dx`, `round(2π r_k/dx)` particles each; on the tilted wall, straight
+    /// lines parallel to it that fill the slab between the fluid's two volume surfaces.
+    Rows,
 }
 
 impl Default for CylinderCase {
@@ -153,8 +155,8 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
     for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
         let r = (x.x - center[0]).hypot(x.y - center[1]);
         let kind = if r < rc {
-            if r < rc - h - dx || case.wall_lattice == WallLattice::Rings {
-                continue; // beyond the kernel's reach from the fluid, or a ring wall
+            if r < rc - h - dx || case.wall_lattice == WallLattice::Rows {
+                continue; // beyond the kernel's reach from the fluid, or a wall of rows
             }
             3
         } else if (x.x - drop_center[0]).hypot(x.y - drop_center[1]) < rd {
@@ -168,7 +170,7 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
         p.mass = dx * dx;
         sim.add_particle(p).expect("valid particle");
     }
-    if case.wall_lattice == WallLattice::Rings {
+    if case.wall_lattice == WallLattice::Rows {
         let mut k = 0;
         while (k as f64 + 0.5) * dx < h + dx {
             let r = rc - (k as f64 + 0.5) * dx;
@@ -224,6 +226,9 @@ pub struct TiltedCase {
     /// Initial shape: `None` the half-disc (default); `Some(θ)` the circular cap of the same
     /// area meeting the wall at θ degrees ([`super::cap_of_half_disc_area`]).
     pub start_angle: Option<f64>,
+    /// How the wall particles are placed: the lattice sites of the slab (default, a
+    /// staircase) or rows parallel to the wall ([`WallLattice::Rows`]).
+    pub wall_lattice: WallLattice,
 }
 
 impl Default for TiltedCase {
@@ -237,6 +242,7 @@ impl Default for TiltedCase {
             radius: 0.1875,
             c0: 10.0,
             start_angle: None,
+            wall_lattice: WallLattice::Square,
         }
     }
 }
@@ -305,6 +311,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
         None => (case.radius, 0.0),
         Some(theta) => super::cap_of_half_disc_area(case.radius, theta),
     };
+    let rows = case.wall_lattice == WallLattice::Rows;
     for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
         let (ex, ey) = (x.x - origin[0], x.y - origin[1]);
         let s = (normal[0] * ex + normal[1] * ey).rem_euclid(period);
@@ -312,6 +319,9 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
         let kind = if s > period - thick {
             wall_top = wall_top.max(s - period);
             wall_bottom = wall_bottom.min(s - period);
+            if rows {
+                continue; // the wall's rows are placed below
+            }
             3
         } else {
             fluid_bottom = fluid_bottom.min(s);
@@ -329,10 +339,38 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
         p.mass = dx * dx;
         sim.add_particle(p).expect("valid particle");
     }
-    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
-    super::install_wetting_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit, (0.0, 0));
+    // the slab's volume surfaces: halfway between its outermost lattice lines parallel to
+    // the cut and the fluid's first (each such line holds one line spacing of volume)
     let lift = 0.5 * (wall_top + fluid_bottom);
     let back = 0.5 * (wall_bottom + fluid_top);
+    if rows {
+        // rows parallel to the wall that fill the slab [back, lift] (relative to the cut):
+        // the direction (L_x, L_y) is a period of the box, so a row closes on itself after
+        // its length `len`
+        let depth = lift - back;
+        let nrows = (depth / dx).round().max(1.0) as usize;
+        let spacing = depth / nrows as f64;
+        let per_row = (len / dx).round() as usize;
+        let step = len / per_row as f64;
+        for k in 0..nrows {
+            let height = lift - (k as f64 + 0.5) * spacing;
+            let stagger = 0.5 * (k % 2) as f64;
+            for m in 0..per_row {
+                let a = (m as f64 + stagger) * step;
+                let x = DVec3::new(
+                    (origin[0] + height * normal[0] + a * tangent[0]).rem_euclid(lx),
+                    (origin[1] + height * normal[1] + a * tangent[1]).rem_euclid(ly),
+                    0.0,
+                );
+                let mut p = ParticleInit::new(x, 3, 0);
+                p.rho = 1.0;
+                p.mass = spacing * step;
+                sim.add_particle(p).expect("valid particle");
+            }
+        }
+    }
+    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
+    super::install_wetting_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit, (0.0, 0));
     let surface = [origin[0] + lift * normal[0], origin[1] + lift * normal[1]];
     (
         sim,
@@ -387,7 +425,7 @@ mod tests {
         assert_eq!(ff.rigid_types(), &[false, false, false, true]);
         // the ring wall: particles on circles inside R_c, the same wall area per depth
         let case = CylinderCase {
-            wall_lattice: WallLattice::Rings,
+            wall_lattice: WallLattice::Rows,
             ..CylinderCase::default()
         };
         let (sim, g) = droplet_on_cylinder(nx, &case);
@@ -437,6 +475,60 @@ mod tests {
             sim.run(0, &mut crate::NoHooks).unwrap();
             let ff = sim.forcefield.as_ref().unwrap();
             assert_eq!(ff.rigid_types(), &[false, false, false, true]);
+        }
+    }
+
+    /// The tilted wall of rows: the same fluid sites as the lattice-cut slab; the wall's
+    /// particles on lines parallel to the surface, the first half a row spacing below it, that
+    /// fill the slab between the fluid's volume surfaces with the slab's area.
+    #[test]
+    fn tilted_wall_of_rows_fills_the_slab() {
+        let nx = 60;
+        let square = TiltedCase::default();
+        let rows = TiltedCase {
+            wall_lattice: WallLattice::Rows,
+            ..square
+        };
+        let (a, ga) = droplet_on_tilted_wall(nx, &square);
+        let (b, gb) = droplet_on_tilted_wall(nx, &rows);
+        assert_eq!(ga, gb);
+        let (pa, pb) = (&a.particles, &b.particles);
+        let fluid = |p: &crate::Particles| -> Vec<(u32, [i64; 2])> {
+            let mut v: Vec<_> = (0..p.n_local())
+                .filter(|&i| p.kind[i] != 3)
+                .map(|i| {
+                    (
+                        p.kind[i],
+                        [(p.x[i].x * 1e9) as i64, (p.x[i].y * 1e9) as i64],
+                    )
+                })
+                .collect();
+            v.sort();
+            v
+        };
+        assert_eq!(fluid(pa), fluid(pb));
+        let [lx, ly] = square.box_size;
+        let period = lx * ly / lx.hypot(ly);
+        let (mut area, mut heights) = (0.0, Vec::new());
+        for i in 0..pb.n_local() {
+            if pb.kind[i] != 3 {
+                continue;
+            }
+            area += pb.mass[i];
+            let (_, y) = gb.to_wall_frame(pb.x[i], square.box_size);
+            // height below the surface, within one period of the slab
+            heights.push((-y).rem_euclid(period));
+        }
+        let depth = gb.thickness;
+        let slab = depth * lx.hypot(ly);
+        assert!((area / slab - 1.0).abs() < 1e-9, "{area} {slab}");
+        heights.sort_by(f64::total_cmp);
+        heights.dedup_by(|x, y| (*x - *y).abs() < 1e-9);
+        let k = heights.len();
+        assert_eq!(k, (depth / gb.dx).round() as usize);
+        for (r, y) in heights.iter().enumerate() {
+            let want = (r as f64 + 0.5) * depth / k as f64;
+            assert!((y - want).abs() < 1e-9, "row {r}: {y} against {want}");
         }
     }
 }
