@@ -607,3 +607,71 @@ fn pair_band_and_background_pressure_lower_the_spurious_currents() {
     assert!((theta0 - 60.0).abs() < 2.0, "{theta0} vs 60");
     assert!((theta - 60.0).abs() < 4.0, "{theta} vs 60");
 }
+
+/// The total force along the wall on the whole fluid when the fluid's lattice is slid rigidly
+/// by `shift` (in units of dx) over the wall, at rest, with no droplet (gas only, the wall at
+/// the lecture's pressure level ρc²), for the wall on the lattice (`pitch` 1) or out of step
+/// with it; per unit length of the two walls, in units of α_gd = 1.
+fn sliding_force(nx: usize, pitch: f64, shift: f64) -> f64 {
+    let case = WettingCase {
+        wall: WallModel::Angle {
+            theta: 90.0,
+            gd: 1.0,
+        },
+        radius: 0.0,
+        wall_pitch: pitch,
+        ..WettingCase::default()
+    };
+    let (mut sim, _) = cases::wetting(nx, &case);
+    let dx = 1.0 / nx as f64;
+    let side = sim.domain.hi.x - sim.domain.lo.x;
+    let p = &mut sim.particles;
+    for i in 0..p.n_local() {
+        if p.kind[i] != 3 {
+            p.x[i].x = (p.x[i].x + shift * dx).rem_euclid(side);
+        }
+    }
+    sim.setup(&mut NoHooks).unwrap();
+    let p = &sim.particles;
+    let f: f64 = (0..p.n_local())
+        .filter(|&i| p.kind[i] != 3)
+        .map(|i| p.f[i].x)
+        .sum();
+    f / (2.0 * side)
+}
+
+/// Why a wall on the fluid's lattice holds a contact line and one out of step with it does
+/// not (docs/wetting.md §5.6): slid rigidly over a wall whose particles repeat with the fluid's
+/// spacing, the fluid meets a periodic resistance, because every fluid particle next to the
+/// wall sits at the same place in the wall's corrugation and their forces add. Over a wall of
+/// another spacing (`WettingCase::wall_pitch` 0.93: 49 wall particles per row against 46 fluid
+/// columns at nx = 40) the particles sample every phase of the corrugation and the forces
+/// cancel.
+///
+/// Law: the total force along the wall on a rigid periodic lattice sliding over a periodic
+/// wall is a periodic function of the offset whose Fourier components are those the two
+/// periods share; with coprime particle counts the first shared one is the (46 × 49)-th
+/// harmonic of the box, where the kernel's transform is nil, so the force vanishes to
+/// round-off. Measured at nx = 40 (per unit length of wall, α = 1, the lecture's level
+/// p(ρ₀) = ρc² = 100): the lattice wall ±0.0395, ±0.0598, ±0.0460 at shifts of ⅛, ¼, ⅜ dx
+/// (and their mirror images; zero at 0 and ½ dx by symmetry), 4× that at c = 20, so it grows
+/// with the pressure level as the pinning does (§5.5); the wall out of step at most 4.9·10⁻¹⁰.
+/// Tolerance: the lattice wall's resistance above 0.01 (a shift that did not reach the
+/// forces, or a wall that did not resist, fails), the pitched wall's below 10⁻⁶ of it (a wall
+/// whose count shared a factor with the fluid's would resist like the lattice wall).
+#[test]
+fn a_wall_out_of_step_with_the_fluid_lattice_does_not_resist_sliding() {
+    let nx = 40;
+    let mut lattice = 0.0f64;
+    let mut pitched = 0.0f64;
+    for k in 0..8 {
+        let s = k as f64 / 8.0;
+        let a = sliding_force(nx, 1.0, s);
+        let b = sliding_force(nx, 0.93, s);
+        println!("shift {s:.3} dx: lattice wall {a:+.4e}, wall out of step {b:+.4e}");
+        lattice = lattice.max(a.abs());
+        pitched = pitched.max(b.abs());
+    }
+    assert!(lattice > 0.01, "the lattice wall's resistance {lattice}");
+    assert!(pitched < 1e-6 * lattice, "the pitched wall's {pitched}");
+}
