@@ -129,11 +129,7 @@ fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool, wall: WallLa
 #[test]
 fn prescribed_angle_on_a_tilted_lattice_wall() {
     const TOL: f64 = 4.0; // nx = 40; see the doc comment
-    for theta in [60.0, 120.0] {
-        let got = tilted_angle(40, theta, 0.6, true, WallLattice::Square);
-        println!("tilted lattice wall, prescribed {theta}°: measured {got:.2}°");
-        assert!((got - theta).abs() < TOL, "{got} vs {theta}");
-    }
+    tilted_60_and_120(WallLattice::Square, "tilted lattice wall", TOL);
     let old = tilted_angle(40, 120.0, 0.6, false, WallLattice::Square);
     println!("tilted lattice wall, nearest-particle rule, prescribed 120°: measured {old:.2}°");
     assert!(old - 120.0 > 3.0 * TOL, "the nearest rule gave {old}");
@@ -148,14 +144,21 @@ fn prescribed_angle_on_a_tilted_lattice_wall() {
 /// measured 58.48° and 120.34°; the window's standard deviation is about 0.5–1° at this
 /// resolution, and the 60° error is a resolution error (on this wall it falls to −0.98° at
 /// nx = 60 and −0.04° at nx = 121, docs/wetting-curved.md §7). A droplet that kept its start
-/// would miss by 30°. On this wall the 120° droplet lands within 0.8° of Young at nx = 60 and
-/// 121 from a cap at 120°, where the lattice-cut wall's staircase holds it 3° low.
+/// would miss by 30°. On this wall the 120° droplet lands within 0.9° of Young at nx = 60
+/// (from 120° and 90°) and at nx = 121 (from 120°, 130° and 90°), where the lattice-cut wall's
+/// staircase stops it anywhere in 117.0°–123.8° at nx = 121, depending on the start.
 #[test]
 fn prescribed_angle_on_a_tilted_wall_of_rows() {
     const TOL: f64 = 3.0; // nx = 40; see the doc comment
+    tilted_60_and_120(WallLattice::Rows, "tilted wall of rows", TOL);
+}
+
+/// The tilted wall `wall` at nx = 40 (T = 0.6, the wall geometry): 60° and 120° from the
+/// half-disc each within `tol` of the input.
+fn tilted_60_and_120(wall: WallLattice, label: &str, tol: f64) {
     for theta in [60.0, 120.0] {
-        let got = tilted_angle(40, theta, 0.6, true, WallLattice::Rows);
-        println!("tilted wall of rows, prescribed {theta}°: measured {got:.2}°");
-        assert!((got - theta).abs() < TOL, "{got} vs {theta}");
+        let got = tilted_angle(40, theta, 0.6, true, wall);
+        println!("{label}, prescribed {theta}°: measured {got:.2}°");
+        assert!((got - theta).abs() < tol, "{label}: {got} vs {theta}");
     }
 }
