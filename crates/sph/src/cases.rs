@@ -620,21 +620,22 @@ mod tests {
             };
             let (b, yb) = wetting(nx, &pitched);
             assert_eq!(ya, yb);
+            // the fluid (type, rounded position) sorted, the wall's mass, its distinct row
+            // heights and its positions
             let split = |sim: &Simulation| {
                 let p = &sim.particles;
                 let mut fluid = Vec::new();
-                let (mut mass, mut heights) = (0.0, Vec::new());
-                let mut wall = Vec::new();
+                let (mut mass, mut wall) = (0.0, Vec::new());
                 for i in 0..p.n_local() {
                     if p.kind[i] == 3 {
                         mass += p.mass[i];
-                        heights.push(p.x[i][dim - 1]);
                         wall.push(p.x[i]);
                     } else {
                         fluid.push((p.kind[i], p.x[i].to_array().map(|c| (c * 1e9) as i64)));
                     }
                 }
                 fluid.sort();
+                let mut heights: Vec<f64> = wall.iter().map(|x| x[dim - 1]).collect();
                 heights.sort_by(f64::total_cmp);
                 heights.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
                 (fluid, mass, heights, wall)
