@@ -35,7 +35,7 @@ impl PhaseCompression {
 
 /// The types that are not rigid walls and have a Tait equation of state, with it, in type
 /// order. None without a force field.
-fn fluid_types(sim: &Simulation) -> Vec<(u32, crate::forcefield::TaitType)> {
+fn fluid_types(sim: &Simulation) -> Vec<(u32, crate::TaitType)> {
     let Some(ff) = sim.forcefield.as_ref() else {
         return Vec::new();
     };

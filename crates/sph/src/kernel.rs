@@ -68,9 +68,25 @@ impl KernelFn {
         }
     }
 
+    /// `C_d/h^d`, the factor of `W = C_d/h^d · w(q)`.
+    #[inline(always)]
+    pub fn w_norm(&self, h: f64) -> f64 {
+        self.norm / self.h_pow_dim(h)
+    }
+
+    /// The quintic's factor of `F = 9 C_d/h^(d+2) · g(s)/s` (s = 3r/h, `g = dw/ds`).
+    #[inline(always)]
+    pub fn f_norm(&self, h: f64) -> f64 {
+        9.0 * self.norm / (self.h_pow_dim(h) * h * h)
+    }
+
     /// `W(r, h)`; zero for `r ≥ h`.
     #[inline(always)]
     pub fn w(&self, r: f64, h: f64) -> f64 {
+        if self.kind == Kernel::Quintic {
+            // s = 3r/h as the fused passes form it, so that both give the same bits
+            return self.w_norm(h) * quintic(3.0 * r * (1.0 / h)).0;
+        }
         let q = r / h;
         if q >= 1.0 {
             return 0.0;
@@ -86,7 +102,7 @@ impl KernelFn {
                 let a2 = a * a;
                 a2 * a2
             }
-            Kernel::Quintic => quintic_w(3.0 * q),
+            Kernel::Quintic => unreachable!("evaluated above"),
             Kernel::WendlandC2 => {
                 let a = 1.0 - q;
                 let a2 = a * a;
@@ -120,8 +136,11 @@ impl KernelFn {
                 let a = 1.0 - q * q;
                 -8.0 * q * a * a * a
             }
-            // d/dq = 3 d/ds
-            Kernel::Quintic => 3.0 * quintic_dw(3.0 * q),
+            // d/dq = 3 d/ds = 3 s·(g/s)
+            Kernel::Quintic => {
+                let s = 3.0 * q;
+                3.0 * s * quintic(s).1
+            }
             // d/dq (1−q)⁴(1+4q) = −20 q (1−q)³
             Kernel::WendlandC2 => {
                 let a = 1.0 - q;
@@ -133,6 +152,10 @@ impl KernelFn {
     /// `F = (∂W/∂r)/r`, so that `∇_i W_ij = F · (x_i − x_j)`. Finite at `r → 0` for every kernel here.
     #[inline(always)]
     pub fn f(&self, r: f64, h: f64) -> f64 {
+        if self.kind == Kernel::Quintic {
+            // the fused passes' form, so that both give the same bits
+            return self.f_norm(h) * quintic(3.0 * r * (1.0 / h)).1;
+        }
         let q = r / h;
         if q >= 1.0 {
             return 0.0;
@@ -147,14 +170,7 @@ impl KernelFn {
                 let a = 1.0 - q * q;
                 -8.0 * a * a * a
             }
-            Kernel::Quintic => {
-                if q <= 0.0 {
-                    // limit of 3 g(s)/q as q → 0: g(s) ≈ −120 s, s = 3q
-                    -1080.0
-                } else {
-                    3.0 * quintic_dw(3.0 * q) / q
-                }
-            }
+            Kernel::Quintic => unreachable!("evaluated above"),
             Kernel::WendlandC2 => {
                 let a = 1.0 - q;
                 -20.0 * a * a * a
@@ -163,44 +179,24 @@ impl KernelFn {
     }
 }
 
-/// Quintic spline shape in `s = 3q ∈ [0, 3)`.
+/// The quintic spline in `s = 3q ∈ [0, 3)`, without branches: returns `(w(s), g(s)/s)`,
+/// `g = dw/ds`, with `w = a⁵ − 6b⁵ + 15c⁵`, `g = −5a⁴ + 30b⁴ − 75c⁴`, a = (3−s)₊,
+/// b = (2−s)₊, c = (1−s)₊ (Morris 1997). Zero for s ≥ 3. Every quintic evaluation of the
+/// engine, general and fused, goes through this function.
 #[inline(always)]
-fn quintic_w(s: f64) -> f64 {
-    let a = 3.0 - s;
-    let b = 2.0 - s;
-    let c = 1.0 - s;
-    let p5 = |x: f64| {
-        let x2 = x * x;
-        x2 * x2 * x
-    };
-    let mut w = p5(a);
-    if s < 2.0 {
-        w -= 6.0 * p5(b);
-    }
-    if s < 1.0 {
-        w += 15.0 * p5(c);
-    }
-    w
-}
-
-/// `d/ds` of the quintic shape.
-#[inline(always)]
-fn quintic_dw(s: f64) -> f64 {
-    let a = 3.0 - s;
-    let b = 2.0 - s;
-    let c = 1.0 - s;
-    let p4 = |x: f64| {
-        let x2 = x * x;
-        x2 * x2
-    };
-    let mut g = -5.0 * p4(a);
-    if s < 2.0 {
-        g += 30.0 * p4(b);
-    }
-    if s < 1.0 {
-        g -= 75.0 * p4(c);
-    }
-    g
+pub fn quintic(s: f64) -> (f64, f64) {
+    let a = (3.0 - s).max(0.0);
+    let b = (2.0 - s).max(0.0);
+    let c = (1.0 - s).max(0.0);
+    let (a2, b2, c2) = (a * a, b * b, c * c);
+    let (a4, b4, c4) = (a2 * a2, b2 * b2, c2 * c2);
+    let w = a4 * a - 6.0 * (b4 * b) + 15.0 * (c4 * c);
+    // g/s: the s < 1 branch is written as its exact polynomial −50s³ + 120s² − 120 so that
+    // coincident particles (s → 0) get the finite limit −120.
+    let inner = (-50.0 * s + 120.0) * s * s - 120.0;
+    let g = -5.0 * a4 + 30.0 * b4 - 75.0 * c4;
+    let outer = g / s.max(1.0);
+    (w, if s < 1.0 { inner } else { outer })
 }
 
 #[cfg(test)]

@@ -83,7 +83,8 @@
 //! w) and `α_gd`, the wall tensions are set to `α_dw = α_gd (1 − cos θ)/2`,
 //! `α_gw = α_gd (1 + cos θ)/2`: non-negative for every θ, difference `α_gd cos θ`.
 
-use super::surface::Sym3;
+pub use super::contactangle::{wall_tensions, young_angle_deg};
+use super::surfacetension::Sym3;
 use glam::DVec3;
 
 /// How `sph/surfacetension` builds the stress of a particle from its neighbours' colours.
@@ -263,27 +264,9 @@ pub fn interface_stress(g: &[DVec3], alpha: impl Fn(usize) -> f64, dim: usize, f
     t
 }
 
-/// The wall tensions `(α_dw, α_gw)` that make phase d meet the wall at `theta_deg` (through d)
-/// against phase g with interface tension `alpha_gd`: Young's `cos θ = (α_gw − α_dw)/α_gd`,
-/// split symmetrically so that both are non-negative.
-pub fn wall_tensions(theta_deg: f64, alpha_gd: f64) -> (f64, f64) {
-    let c = theta_deg.to_radians().cos();
-    (0.5 * alpha_gd * (1.0 - c), 0.5 * alpha_gd * (1.0 + c))
-}
-
-/// Young's angle in degrees (through phase d): `acos((α_gw − α_dw)/α_gd)`, clamped to
-/// [0°, 180°] (complete wetting or drying outside).
-pub fn young_angle_deg(alpha_gd: f64, alpha_gw: f64, alpha_dw: f64) -> f64 {
-    ((alpha_gw - alpha_dw) / alpha_gd)
-        .clamp(-1.0, 1.0)
-        .acos()
-        .to_degrees()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::surface;
 
     /// κ of the pair-averaged band weight on the lattice: the static cap of
     /// `tests/wetting.rs::contact_line_force_integrates_to_young` measures, with the pair
@@ -305,30 +288,6 @@ mod tests {
         assert_eq!(pair_band_normalisation(k2, 1.0, 1.0), 1.0);
     }
 
-    #[test]
-    fn reference_form_is_hu_adams_stress() {
-        let c = DVec3::new(0.3, -1.2, 0.7);
-        for dim in [2, 3] {
-            let a = stress_of(c, dim, false);
-            let b = surface::stress(
-                if dim == 2 {
-                    DVec3::new(c.x, c.y, 0.0)
-                } else {
-                    c
-                },
-                dim,
-            );
-            let a = if dim == 2 {
-                stress_of(DVec3::new(c.x, c.y, 0.0), dim, false)
-            } else {
-                a
-            };
-            for k in 0..6 {
-                assert!((a.0[k] - b.0[k]).abs() < 1e-14);
-            }
-        }
-    }
-
     /// The corrected stress of a flat interface is purely tangential with trace (d−1)|g|:
     /// no normal stress, so no pressure dip.
     #[test]
@@ -339,16 +298,5 @@ mod tests {
         assert!((t.mul(DVec3::X).x - 2.0).abs() < 1e-15);
         let t3 = stress_of(g, 3, true);
         assert!((t3.0[0] + t3.0[1] + t3.0[2] - 4.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn wall_tensions_reproduce_young() {
-        for theta in [20.0, 60.0, 90.0, 120.0, 160.0] {
-            let (dw, gw) = wall_tensions(theta, 2.0);
-            assert!(dw >= 0.0 && gw >= 0.0);
-            assert!((young_angle_deg(2.0, gw, dw) - theta).abs() < 1e-9);
-        }
-        assert!((young_angle_deg(1.0, 1.0, 0.5) - 60.0).abs() < 1e-12);
-        assert!((young_angle_deg(1.0, 1.0, 1.5) - 120.0).abs() < 1e-12);
     }
 }

@@ -1,0 +1,12 @@
+//! The neighbour passes that evaluate the interactions: schedulers only, with no physics of
+//! their own (the pair terms are the styles' functions in [`crate::physics`]).
+//!
+//! * [`general`]: every style mix, a gather per pass; the oracle.
+//! * [`fused`]: the quintic multiphase styles, each pair evaluated once, in bands whose order
+//!   is fixed by the neighbour list.
+//! * [`surface_stress`]: the corrected per-interface stress and the rigid-wall model of
+//!   `sph/surfacetension`, for either path.
+
+pub mod fused;
+pub mod general;
+pub mod surface_stress;
