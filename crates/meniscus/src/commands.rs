@@ -76,7 +76,8 @@ pub const COMMANDS: &[Entry] = &[
     e("package", Accepted, "no accelerator packages"),
     e("suffix", Accepted, "no accelerator packages"),
     // interactions
-    e("pair_style", Yes, "sph/rhosum sph/rhosum/multiphase sph/colorgradient sph/surfacetension sph/taitwater sph/taitwater/morris sph/taitwater/multiphase sph/idealgas sph/lj sph/heatconduction sph/heatconduction/multiphase sph/heatconduction/phasechange, hybrid, hybrid/overlay, none"),
+    // the styles are listed from the engine's style table (`pair_style_note`)
+    e("pair_style", Yes, ""),
     e("pair_coeff", Yes, "* n* *m m*n ranges, sub-style name under hybrid, none, phase-change clamp `k h TI TJ` with one NULL"),
     e("pair_modify", No, ""),
     // fixes and computes
@@ -141,9 +142,45 @@ pub fn markdown() -> String {
             Accepted => "accepted, no effect",
             No => "not supported",
         };
-        s.push_str(&format!("| `{}` | {} | {} |\n", c.name, sup, c.note));
+        let note = match c.name {
+            "pair_style" => pair_style_note(),
+            _ => c.note.to_string(),
+        };
+        s.push_str(&format!("| `{}` | {} | {} |\n", c.name, sup, note));
     }
+    s.push_str(&pair_styles_markdown());
     s.push_str(DATA_FORMAT);
+    s
+}
+
+/// How a script writes a style on the `pair_style` line.
+fn script_name(st: &sph::physics::Style) -> String {
+    match st.script {
+        Some((name, keyword)) => format!("{name} {keyword}"),
+        None => st.name.to_string(),
+    }
+}
+
+/// The `pair_style` row: every style of the engine's table, then the combinators.
+fn pair_style_note() -> String {
+    let names: Vec<String> = sph::physics::STYLES.iter().map(script_name).collect();
+    format!("{}, hybrid, hybrid/overlay, none", names.join(" "))
+}
+
+/// One row per pair style: how it is written, its `pair_coeff` words and what it does.
+fn pair_styles_markdown() -> String {
+    let mut s = String::from(
+        "\n## Pair styles\n\n| style | `pair_coeff I J` words | what it computes |\n|---|---|---|\n",
+    );
+    for st in sph::physics::STYLES {
+        let every = if st.every { " N" } else { "" };
+        s.push_str(&format!(
+            "| `{}{every}` | `{}` | {} |\n",
+            script_name(st),
+            st.coeffs.join(" "),
+            st.doc
+        ));
+    }
     s
 }
 

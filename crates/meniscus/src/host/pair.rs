@@ -3,7 +3,8 @@
 use super::util::type_range;
 use super::{engine_err, need_sim, Meniscus};
 use lmp_script::{parse_number, Command, Result, ScriptError};
-use sph::{Clamp, Coeff, ForceField, StyleEntry, StyleKind};
+use sph::physics::{Arg, STYLES};
+use sph::{ForceField, StyleEntry, StyleKind};
 
 /// What the `pair_style` line said, for `pair_coeff` and the check before a run.
 #[derive(Clone, Debug)]
@@ -67,7 +68,19 @@ fn style_error(cmd: &Command, i: usize, name: &str) -> ScriptError {
             format!("pair style '{name}' is a valid LAMMPS style that meniscus does not support"),
         )
     } else {
-        cmd.error_at(i, format!("unknown pair style '{name}'"))
+        let known: Vec<&str> = STYLES
+            .iter()
+            .map(|s| s.script.map_or(s.name, |(n, _)| n))
+            .collect();
+        let mut known = known;
+        known.dedup();
+        cmd.error_at(
+            i,
+            format!(
+                "unknown pair style '{name}' (known: {})",
+                known.join(", ")
+            ),
+        )
     }
 }
 
@@ -94,12 +107,12 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     while k < cmd.words.len() {
         let name = cmd.words[k].text.as_str();
         let mut kind = StyleKind::from_name(name).ok_or_else(|| style_error(cmd, k - 1, name))?;
-        // `sph/surfacetension reference`: the reference program's surface stress, exactly
-        // (docs/wetting.md); the default is the corrected model
-        if kind == StyleKind::SurfaceTension
-            && cmd.words.get(k + 1).is_some_and(|w| w.text == "reference")
-        {
-            kind = StyleKind::SurfaceTensionReference;
+        // a style written as NAME KEYWORD (`sph/surfacetension reference`)
+        if let Some(st) = STYLES.iter().find(|st| {
+            st.script
+                .is_some_and(|(n, kw)| n == name && cmd.words.get(k + 1).is_some_and(|w| w.text == kw))
+        }) {
+            kind = st.kind;
             k += 1;
         }
         let mut every = 0;
@@ -183,15 +196,13 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         }
         k = 4;
         let mut kind = StyleKind::from_name(&w.text).ok_or_else(|| style_error(cmd, 2, &w.text))?;
-        // `sph/surfacetension reference` on the pair_style line: its pair_coeff lines still
-        // name sph/surfacetension
-        if kind == StyleKind::SurfaceTension
-            && ff
-                .styles()
-                .iter()
-                .any(|s| s.kind == StyleKind::SurfaceTensionReference)
-        {
-            kind = StyleKind::SurfaceTensionReference;
+        // a style written as NAME KEYWORD on the pair_style line: its pair_coeff lines still
+        // name NAME
+        if let Some(st) = STYLES.iter().find(|st| {
+            st.script.is_some_and(|(n, _)| n == w.text)
+                && ff.styles().iter().any(|s| s.kind == st.kind)
+        }) {
+            kind = st.kind;
         }
         if !ff.styles().iter().any(|s| s.kind == kind) {
             return Err(cmd.error_at(
@@ -212,83 +223,27 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         }
         ff.styles()[0].kind
     };
-    let names = kind.coeff_names();
-    let words = &cmd.words[k..];
-    let mut nums = Vec::new();
-    let mut clamp_words: Option<(usize, usize)> = None;
-    if kind == StyleKind::HeatConductionPhaseChange && words.len() == 4 {
-        clamp_words = Some((k + 2, k + 3));
-    }
-    let take = if clamp_words.is_some() {
-        2
-    } else {
-        words.len()
-    };
-    for (q, w) in words.iter().take(take).enumerate() {
-        nums.push(parse_number(&w.text).ok_or_else(|| {
-            cmd.error_at(
-                k + q - 1,
-                format!(
-                    "pair_coeff {}: expected a number for {}, found '{}'",
-                    kind.name(),
-                    names.get(q).copied().unwrap_or("an extra argument"),
-                    w.text
-                ),
-            )
-        })?);
-    }
-    if nums.len() != names.len() {
-        let at = if nums.len() > names.len() {
-            k + names.len() - 1
-        } else {
-            cmd.words.len() - 2
-        };
-        return Err(cmd.error_at(
-            at,
-            format!(
-                "pair_coeff {}: expected {} coefficient{} ({}), found {}",
-                kind.name(),
-                names.len(),
-                if names.len() == 1 { "" } else { "s" },
-                names.join(" "),
-                nums.len()
-            ),
-        ));
-    }
+    // the style parses its own words (numbers read as the script language reads them)
+    let style = kind.style();
+    let args: Vec<Arg> = cmd.words[k..]
+        .iter()
+        .map(|w| Arg {
+            text: &w.text,
+            number: parse_number(&w.text),
+        })
+        .collect();
     for &(i, j) in &pairs {
-        let clamp = match clamp_words {
-            None => None,
-            Some((a, b)) => {
-                let (ta, tb) = (&cmd.words[a].text, &cmd.words[b].text);
-                match (ta.as_str(), tb.as_str()) {
-                    ("NULL", "NULL") => None,
-                    (x, "NULL") => Some(Clamp { kind: i, tc: num(cmd, a, x)? }),
-                    ("NULL", y) => Some(Clamp { kind: j, tc: num(cmd, b, y)? }),
-                    _ => {
-                        return Err(cmd.error_at(
-                            a - 1,
-                            "pair_coeff sph/heatconduction/phasechange: exactly one of TI TJ must be NULL",
-                        ))
-                    }
-                }
-            }
-        };
-        let c = Coeff::from_numbers(kind, &nums, clamp).map_err(|e| engine_err(cmd, e))?;
+        let c = (style.parse)(&args, i, j).map_err(|e| {
+            // word k + arg; a missing word is reported at the last word there is
+            let at = (k as isize + e.arg).max(1) as usize;
+            cmd.error_at(at.min(cmd.words.len() - 1) - 1, e.message)
+        })?;
         ff.set_coeff(kind, i, j, c)
             .map_err(|e| engine_err(cmd, e))?;
         mark(ps, i, j);
     }
     sim.invalidate();
     Ok(())
-}
-
-fn num(cmd: &Command, i: usize, t: &str) -> Result<f64> {
-    parse_number(t).ok_or_else(|| {
-        cmd.error_at(
-            i - 1,
-            format!("pair_coeff: expected a number or NULL, found '{t}'"),
-        )
-    })
 }
 
 fn mark(ps: &mut PairState, i: u32, j: u32) {

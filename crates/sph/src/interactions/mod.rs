@@ -251,6 +251,11 @@ impl ForceField {
             }
             Coeff::HeatConductionMultiphase { k, h, clamp } => {
                 if let Some(cl) = clamp {
+                    if i == j {
+                        return Err(SphError::Setup(format!(
+                            "sph/heatconduction/phasechange: a clamp needs two different types (got {i} {j})"
+                        )));
+                    }
                     if cl.kind != i && cl.kind != j {
                         return Err(SphError::Setup(format!(
                             "clamped type {} is neither {} nor {}",
