@@ -1,0 +1,230 @@
+//! `lattice` and `create_atoms`.
+
+use super::{g, say};
+use crate::host::util::{type_range, Rng};
+use crate::host::{engine_err, Meniscus, Units};
+use lmp_script::{Command, Interpreter, Result, ScriptError};
+use sph::lattice::{Lattice, LatticeStyle};
+use sph::region::Shape;
+use sph::{DVec3, ParticleInit};
+use std::sync::Arc;
+
+pub(super) fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
+    cmd.expect_args(2, usize::MAX)?;
+    let name = cmd.words[1].text.as_str();
+    let scale = cmd.f64_arg(1, "scale")?;
+    if scale <= 0.0 {
+        return Err(cmd.error_at(1, "lattice: scale must be positive"));
+    }
+    if name == "none" {
+        m.st.lattice = None;
+        m.st.lattice_none_scale = scale;
+        return Ok(());
+    }
+    let style = LatticeStyle::from_name(name).ok_or_else(|| {
+        if matches!(name, "hcp" | "diamond" | "custom" | "sc2") {
+            cmd.error_at(
+                0,
+                format!(
+                    "lattice style '{name}' is a valid LAMMPS style that meniscus does not support"
+                ),
+            )
+        } else {
+            cmd.error_at(0, format!("unknown lattice style '{name}'"))
+        }
+    })?;
+    if style.is_2d() != (m.st.dim == 2) {
+        return Err(cmd.error_at(
+            0,
+            format!("lattice style '{name}' does not fit dimension {}", m.st.dim),
+        ));
+    }
+    let mut l = Lattice::new(style, scale, m.st.units == Units::Lj, m.st.dim);
+    let mut k = 3;
+    while k < cmd.words.len() {
+        match cmd.words[k].text.as_str() {
+            "origin" => {
+                for a in 0..3 {
+                    let v = cmd.f64_arg(k + a, "origin")?;
+                    if !(0.0..1.0).contains(&v) {
+                        return Err(cmd.error_at(k + a, "lattice origin: must be in [0, 1)"));
+                    }
+                    l.origin[a] = v;
+                }
+                k += 4;
+            }
+            "orient" => {
+                let dim = cmd.arg(k, "orient axis")?.text.clone();
+                let want: [i64; 3] = match dim.as_str() {
+                    "x" => [1, 0, 0],
+                    "y" => [0, 1, 0],
+                    _ => [0, 0, 1],
+                };
+                for a in 0..3 {
+                    if cmd.i64_arg(k + 1 + a, "orient")? != want[a] {
+                        return Err(cmd.error_at(
+                            k + 1 + a,
+                            "lattice orient: only the default orientation is supported",
+                        ));
+                    }
+                }
+                k += 5;
+            }
+            "spacing" | "a1" | "a2" | "a3" | "basis" | "triclinic/general" => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("lattice keyword '{}' is not supported", cmd.words[k].text),
+                ))
+            }
+            o => return Err(cmd.error_at(k - 1, format!("lattice: unknown keyword '{o}'"))),
+        }
+    }
+    let sp = l.spacing();
+    say(
+        interp,
+        format!(
+            "Lattice spacing in x,y,z = {} {} {}",
+            g(sp.x),
+            g(sp.y),
+            g(sp.z)
+        ),
+    );
+    m.st.lattice = Some(l);
+    Ok(())
+}
+
+pub(super) fn create_atoms(
+    m: &mut Meniscus,
+    interp: &mut Interpreter,
+    cmd: &Command,
+) -> Result<()> {
+    cmd.expect_args(2, usize::MAX)?;
+    if m.sim.is_none() {
+        return Err(ScriptError::at(
+            cmd.loc(),
+            "create_atoms command before the simulation box is defined (use create_box first)",
+        ));
+    }
+    let ntypes = m.sim.as_ref().map_or(0, |s| s.ntypes);
+    let (t, _) = type_range(cmd, 0, ntypes)?;
+    let style = cmd.words[2].text.clone();
+    let mut k;
+    let mut region: Option<Arc<Shape>> = None;
+    let mut points: Vec<DVec3> = Vec::new();
+    let mut single: Option<[f64; 3]> = None;
+    let mut random: Option<(u64, u64)> = None;
+    match style.as_str() {
+        "box" => k = 3,
+        "region" => {
+            let rid = cmd.arg(2, "region")?.text.clone();
+            region = Some(m.st.region(cmd, 2, &rid)?);
+            k = 4;
+        }
+        "single" => {
+            single = Some([
+                cmd.f64_arg(2, "x")?,
+                cmd.f64_arg(3, "y")?,
+                cmd.f64_arg(4, "z")?,
+            ]);
+            k = 6;
+        }
+        "random" => {
+            let n = cmd.i64_arg(2, "number of atoms")?;
+            let seed = cmd.i64_arg(3, "seed")?;
+            if n < 0 || seed <= 0 {
+                return Err(cmd.error_at(2, "create_atoms random: needs N ≥ 0 and a positive seed"));
+            }
+            let rid = cmd.arg(4, "region or NULL")?.text.clone();
+            if rid != "NULL" {
+                region = Some(m.st.region(cmd, 4, &rid)?);
+            }
+            random = Some((n as u64, seed as u64));
+            k = 6;
+        }
+        o => {
+            return Err(cmd.error_at(
+                1,
+                format!("create_atoms: expected box, region, single or random, found '{o}'"),
+            ))
+        }
+    }
+    let mut box_units = false;
+    while k < cmd.words.len() {
+        match cmd.words[k].text.as_str() {
+            "units" => {
+                box_units = match cmd.arg(k, "box or lattice")?.text.as_str() {
+                    "box" => true,
+                    "lattice" => false,
+                    o => {
+                        return Err(cmd.error_at(
+                            k,
+                            format!("create_atoms units: expected box or lattice, found '{o}'"),
+                        ))
+                    }
+                };
+                k += 2;
+            }
+            o => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("create_atoms: keyword '{o}' is not supported"),
+                ))
+            }
+        }
+    }
+    let sp = m.st.lattice_spacing();
+    let sim = m.sim.as_mut().expect("checked");
+    let dom = sim.domain.clone();
+    if let Some(x) = single {
+        let s = if box_units { [1.0; 3] } else { sp };
+        let p = DVec3::new(x[0] * s[0], x[1] * s[1], x[2] * s[2]);
+        points.push(p);
+    } else if let Some((n, seed)) = random {
+        let mut rng = Rng::new(seed);
+        let len = dom.length();
+        let mut made = 0;
+        let mut tries = 0u64;
+        while made < n {
+            tries += 1;
+            if tries > 1000 * (n + 10) {
+                return Err(ScriptError::at(
+                    cmd.loc(),
+                    "create_atoms random: could not place the atoms inside the region",
+                ));
+            }
+            let mut p = DVec3::ZERO;
+            for a in 0..dom.dim {
+                p[a] = dom.lo[a] + rng.uniform() * len[a];
+            }
+            if dom.dim == 2 {
+                p.z = 0.0;
+            }
+            if region.as_ref().is_none_or(|r| r.contains(p)) {
+                points.push(p);
+                made += 1;
+            }
+        }
+    } else {
+        let lat = m.st.lattice.as_ref().ok_or_else(|| {
+            ScriptError::at(
+                cmd.loc(),
+                "create_atoms: no lattice is defined (use the lattice command first)",
+            )
+        })?;
+        // LAMMPS creates lattice points with lo ≤ x < hi on every axis (periodic axes
+        // shave the upper face off; fixed and shrink-wrapped ones do not extend it), so a
+        // point exactly on the upper face is not created: the reference's heatconduction
+        // box 0..1 with spacing 0.01 holds 100 columns, not 101.
+        points = lat.points(dom.lo, dom.hi, dom.dim, [false; 3]);
+        if let Some(r) = &region {
+            points.retain(|p| r.contains(*p));
+        }
+    }
+    let n = points.len();
+    for p in points {
+        sim.add_particle(ParticleInit::new(p, t, 0))
+            .map_err(|e| engine_err(cmd, e))?;
+    }
+    say(interp, format!("Created {n} atoms"));
+    Ok(())
+}
