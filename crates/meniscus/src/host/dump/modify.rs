@@ -1,0 +1,124 @@
+//! `dump_modify ID keyword value ...`.
+
+use super::Kind;
+use crate::host::Meniscus;
+use lmp_script::{Command, Result};
+use meniscus_io::named_color;
+
+pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
+    cmd.expect_args(2, usize::MAX)?;
+    let id = cmd.words[1].text.clone();
+    let d =
+        m.st.dumps
+            .iter_mut()
+            .find(|d| d.id == id)
+            .ok_or_else(|| cmd.error_at(0, format!("dump_modify: dump '{id}' does not exist")))?;
+    let mut k = 2;
+    while k < cmd.words.len() {
+        let kw = cmd.words[k].text.clone();
+        let v = cmd.arg(k, "value")?.text.clone();
+        let mut used = 2;
+        match kw.as_str() {
+            "first" => d.first = crate::host::util::yes_no(cmd, k)?,
+            "sort" => {
+                d.sort = match v.as_str() {
+                    "id" => true,
+                    "off" => false,
+                    _ => {
+                        return Err(
+                            cmd.error_at(k, "dump_modify sort: only 'id' and 'off' are supported")
+                        )
+                    }
+                }
+            }
+            "pad" => {
+                let p = cmd.i64_arg(k, "pad")?.max(0) as usize;
+                match &mut d.kind {
+                    Kind::Custom { opts, .. } => opts.pad = p,
+                    Kind::Xyz { opts, .. } => opts.pad = p,
+                    Kind::Image(i) => i.pad = p,
+                    Kind::Vtu { pad, .. } => *pad = p,
+                    Kind::Dcd(_) => {}
+                }
+            }
+            "every" => {
+                let n = cmd.i64_arg(k, "N")?;
+                if n < 1 {
+                    return Err(cmd.error_at(k, "dump_modify every: must be positive"));
+                }
+                d.every = n as u64;
+            }
+            "element" => {
+                let names: Vec<String> =
+                    cmd.words[k + 1..].iter().map(|w| w.text.clone()).collect();
+                used = names.len() + 1;
+                if let Kind::Xyz { opts, .. } = &mut d.kind {
+                    opts.elements = names;
+                }
+            }
+            "backcolor" => {
+                let c = named_color(&v).ok_or_else(|| {
+                    cmd.error_at(k, format!("dump_modify backcolor: unknown colour '{v}'"))
+                })?;
+                if let Kind::Image(i) = &mut d.kind {
+                    i.opts.background = c;
+                }
+            }
+            "acolor" => {
+                let c = cmd.arg(k + 1, "colour")?.text.clone();
+                let col = named_color(&c).ok_or_else(|| {
+                    cmd.error_at(k + 1, format!("dump_modify acolor: unknown colour '{c}'"))
+                })?;
+                if let Kind::Image(i) = &mut d.kind {
+                    if let Ok(t) = v.parse::<usize>() {
+                        while i.opts.type_colors.len() < t {
+                            let n = i.opts.type_colors.len() as i64 + 1;
+                            i.opts.type_colors.push(meniscus_io::lammps_type_color(n));
+                        }
+                        i.opts.type_colors[t - 1] = col;
+                    }
+                }
+                used = 3;
+            }
+            "adiam" => {
+                let dd = cmd.f64_arg(k + 1, "diameter")?;
+                if let Kind::Image(i) = &mut d.kind {
+                    i.opts.diameter = dd;
+                }
+                used = 3;
+            }
+            "time" => {
+                let y = crate::host::util::yes_no(cmd, k)?;
+                if let Kind::Custom { opts, .. } = &mut d.kind {
+                    opts.write_time = y;
+                }
+            }
+            "unwrap" | "flush" | "scale" | "image" | "boxcolor" | "boxdiam" | "amap"
+            | "precision" => {
+                if kw == "amap" {
+                    used = cmd.words.len() - k;
+                }
+            }
+            o => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!("dump_modify: keyword '{o}' is not supported"),
+                ))
+            }
+        }
+        k += used;
+    }
+    let sort = d.sort;
+    match &mut d.kind {
+        Kind::Custom { opts, writer, .. } => {
+            opts.sort_by_id = sort;
+            writer.set_options(opts.clone());
+        }
+        Kind::Xyz { opts, writer } => {
+            opts.sort_by_id = sort;
+            writer.set_options(opts.clone());
+        }
+        _ => {}
+    }
+    Ok(())
+}
