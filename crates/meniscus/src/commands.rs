@@ -80,7 +80,7 @@ pub const COMMANDS: &[Entry] = &[
     e("pair_coeff", Yes, "* n* *m m*n ranges, sub-style name under hybrid, none, phase-change clamp `k h TI TJ` with one NULL"),
     e("pair_modify", No, ""),
     // fixes and computes
-    e("fix", Yes, "meso meso/stationary setforce addforce gravity enforce2d setmeso setmesode dt/reset print ave/time ave/spatial"),
+    e("fix", Yes, crate::host::fixes::SUMMARY),
     e("unfix", Yes, ""),
     e("fix_modify", No, ""),
     e("compute", Yes, "meso_rho/atom meso_e/atom meso_t/atom meso_de/atom meso_colorgradient/atom ke/atom gyration reduce com ke temp, contact/angle DROPLET WALL [top] (meniscus: contact angle of a 2-D droplet)"),
