@@ -9,9 +9,13 @@
 //! | [`force`] | setforce addforce gravity enforce2d |
 //! | [`setmeso`] | setmeso setmesode |
 //! | [`dt_reset`] | dt/reset |
-//! | [`print`] | print |
+//! | [`print`](mod@print) | print |
 //! | [`ave`] | the words of ave/time and ave/spatial; [`ave_time`] and [`ave_spatial`] run them |
 //! | [`args`] | what parsers share: numbers or `v_` variables, `region` keywords, files |
+//!
+//! A new style is a file here with its parser (and, for an output fix, a type implementing
+//! [`OutputFix`]), its `mod` line and its line in [`STYLES`]; then regenerate
+//! docs/commands.md (`meniscus --list-commands`) and the table in README.md.
 
 mod args;
 mod ave;
