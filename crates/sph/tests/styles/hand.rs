@@ -268,6 +268,9 @@ pub fn planar(dim: usize, v: DVec3) -> DVec3 {
     }
 }
 
+/// Draws (mass, ρ, e, cv) for a particle of a type.
+pub type Props<'a> = &'a dyn Fn(u32, &mut Lcg) -> (f64, f64, f64, f64);
+
 /// `n` particles at random in `[0, l)^d` with random velocities of scale `v`, types drawn
 /// from 1..=`ntypes`, and the (mass, ρ, e, cv) that `props` draws for the type.
 pub fn random_cloud(
@@ -277,7 +280,7 @@ pub fn random_cloud(
     v: f64,
     seed: u64,
     ntypes: u32,
-    props: &dyn Fn(u32, &mut Lcg) -> (f64, f64, f64, f64),
+    props: Props,
 ) -> Vec<Part> {
     let mut g = Lcg(seed);
     (0..n)
