@@ -2,10 +2,10 @@
 //! `meniscus bench` command: the same set-ups the reference examples build with scripts.
 
 use crate::fixes::{Fix, NamedFix, Value};
-use crate::{Coeff, ForceField, StyleEntry};
 use crate::lattice::{Lattice, LatticeStyle};
 use crate::physics::StyleKind;
 use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
+use crate::{Coeff, ForceField, StyleEntry};
 
 pub mod cylinder;
 

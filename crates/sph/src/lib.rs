@@ -33,10 +33,12 @@ pub mod warm;
 pub use domain::{Boundary, Domain};
 pub use error::{Result, SphError};
 pub use fixes::{FieldId, Fix, MesoQuantity, NamedFix, RegionSel, Value};
-pub use interactions::{ForceField, PairEntry, StyleEntry, TaitType};
 pub use glam::DVec3;
+pub use interactions::{ForceField, PairEntry, StyleEntry, TaitType};
 pub use kernel::{Kernel, KernelFn};
 pub use particles::{ParticleInit, Particles};
 pub use physics::wetting::StressForm;
 pub use physics::{Clamp, Coeff, StyleKind};
-pub use simulation::{Control, Hooks, NeighborSettings, NoHooks, Simulation, Snapshot, Timings, View};
+pub use simulation::{
+    Control, Hooks, NeighborSettings, NoHooks, Simulation, Snapshot, Timings, View,
+};

@@ -76,10 +76,7 @@ fn style_error(cmd: &Command, i: usize, name: &str) -> ScriptError {
         known.dedup();
         cmd.error_at(
             i,
-            format!(
-                "unknown pair style '{name}' (known: {})",
-                known.join(", ")
-            ),
+            format!("unknown pair style '{name}' (known: {})", known.join(", ")),
         )
     }
 }
@@ -109,8 +106,9 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         let mut kind = StyleKind::from_name(name).ok_or_else(|| style_error(cmd, k - 1, name))?;
         // a style written as NAME KEYWORD (`sph/surfacetension reference`)
         if let Some(st) = STYLES.iter().find(|st| {
-            st.script
-                .is_some_and(|(n, kw)| n == name && cmd.words.get(k + 1).is_some_and(|w| w.text == kw))
+            st.script.is_some_and(|(n, kw)| {
+                n == name && cmd.words.get(k + 1).is_some_and(|w| w.text == kw)
+            })
         }) {
             kind = st.kind;
             k += 1;

@@ -34,25 +34,12 @@ fn docs_commands_md_is_current() {
     );
 }
 
+/// README.md points to the generated table instead of keeping a copy that could drift.
 #[test]
-fn readme_table_is_current() {
+fn readme_links_the_command_table() {
     let readme = std::fs::read_to_string(repo().join("README.md")).expect("README.md");
-    let (Some(a), Some(b)) = (
-        readme.find("<!-- commands:start -->"),
-        readme.find("<!-- commands:end -->"),
-    ) else {
-        panic!("README.md lacks the <!-- commands:start --> / <!-- commands:end --> markers around the command table");
-    };
-    let inside = readme[a + "<!-- commands:start -->".len()..b].trim();
-    let want = generated();
-    let table: String = want
-        .lines()
-        .filter(|l| l.starts_with('|'))
-        .collect::<Vec<_>>()
-        .join("\n");
-    assert_eq!(
-        inside,
-        table.trim(),
-        "README.md's command table is out of date (copy the table of `meniscus --list-commands`)"
+    assert!(
+        readme.contains("(docs/commands.md)") && !readme.contains("| `pair_style` |"),
+        "README.md should link docs/commands.md, not copy its table"
     );
 }

@@ -365,5 +365,4 @@ impl ForceField {
             st.kind.style().needs.density && set[row + 1..row + nt1].iter().any(|&b| b)
         })
     }
-
 }

@@ -59,7 +59,14 @@ impl ForceField {
     }
 
     /// `pair_coeff d w sph/contactangle θ g`.
-    pub(super) fn set_contact_angle(&mut self, s: usize, d: u32, w: u32, theta: f64, g: u32) -> Result<()> {
+    pub(super) fn set_contact_angle(
+        &mut self,
+        s: usize,
+        d: u32,
+        w: u32,
+        theta: f64,
+        g: u32,
+    ) -> Result<()> {
         if g == 0 || g > self.ntypes as u32 {
             return Err(SphError::UnknownType {
                 kind: g,

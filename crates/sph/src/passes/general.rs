@@ -142,7 +142,9 @@ pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
         fill2(&mut s.morris, &|i| tait_state(&ff.morris_types, i));
     }
     if has(StyleKind::IdealGas) {
-        fill2(&mut s.ideal, &|i| idealgas::state(p.rho[i], p.e[i], p.mass[i]));
+        fill2(&mut s.ideal, &|i| {
+            idealgas::state(p.rho[i], p.e[i], p.mass[i])
+        });
     }
     if has(StyleKind::Lj) {
         fill2(&mut s.lj, &|i| {

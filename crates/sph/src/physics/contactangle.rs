@@ -45,7 +45,9 @@ fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
     if against.fract() != 0.0 || !(1.0..=f64::from(u32::MAX)).contains(&against) {
         return Err(ArgError {
             arg: 1,
-            message: format!("pair_coeff sph/contactangle: against = {against} must be a type number"),
+            message: format!(
+                "pair_coeff sph/contactangle: against = {against} must be a type number"
+            ),
             invalid: Some(("against", against, "must be a type number")),
         });
     }

@@ -34,6 +34,15 @@ fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
 
 /// The conduction term of pair (i, j).
 #[inline(always)]
-pub fn pair_de(m_i: f64, m_j: f64, rho_i: f64, rho_j: f64, d: f64, e_i: f64, e_j: f64, f: f64) -> f64 {
+pub fn pair_de(
+    m_i: f64,
+    m_j: f64,
+    rho_i: f64,
+    rho_j: f64,
+    d: f64,
+    e_i: f64,
+    e_j: f64,
+    f: f64,
+) -> f64 {
     2.0 * m_i * m_j / (m_i + m_j) * ((rho_i + rho_j) / (rho_i * rho_j)) * d * (e_i - e_j) * f
 }

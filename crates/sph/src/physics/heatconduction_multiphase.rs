@@ -5,7 +5,9 @@
 //!
 //! With k_ij the harmonic mean this is Cleary & Monaghan's 4k_ak_b/(k_a+k_b).
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind};
+use super::{
+    non_negative, numbers, positive, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind,
+};
 use crate::kernel::Kernel;
 
 /// The table entry.

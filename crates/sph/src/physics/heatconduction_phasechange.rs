@@ -60,19 +60,29 @@ fn clamp(w: &[Arg], i: u32, j: u32) -> Result<Option<Clamp>, ArgError> {
     let num = |q: usize| {
         w[q].number.ok_or_else(|| ArgError {
             arg: 2 + q as isize,
-            message: format!("pair_coeff: expected a number or NULL, found '{}'", w[q].text),
+            message: format!(
+                "pair_coeff: expected a number or NULL, found '{}'",
+                w[q].text
+            ),
             invalid: None,
         })
     };
     Ok(match (w[0].text, w[1].text) {
         ("NULL", "NULL") => None,
-        (_, "NULL") => Some(Clamp { kind: i, tc: num(0)? }),
-        ("NULL", _) => Some(Clamp { kind: j, tc: num(1)? }),
+        (_, "NULL") => Some(Clamp {
+            kind: i,
+            tc: num(0)?,
+        }),
+        ("NULL", _) => Some(Clamp {
+            kind: j,
+            tc: num(1)?,
+        }),
         _ => {
             return Err(ArgError {
                 arg: 2,
-                message: "pair_coeff sph/heatconduction/phasechange: exactly one of TI TJ must be NULL"
-                    .into(),
+                message:
+                    "pair_coeff sph/heatconduction/phasechange: exactly one of TI TJ must be NULL"
+                        .into(),
                 invalid: None,
             })
         }

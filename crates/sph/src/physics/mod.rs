@@ -412,10 +412,7 @@ fn check(
     } else {
         Err(ArgError {
             arg: q as isize,
-            message: format!(
-                "pair_coeff {}: {} = {v} {why}",
-                style.name, style.coeffs[q]
-            ),
+            message: format!("pair_coeff {}: {} = {v} {why}", style.name, style.coeffs[q]),
             invalid: Some((style.coeffs[q], v, why)),
         })
     }

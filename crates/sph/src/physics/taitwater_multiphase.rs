@@ -78,7 +78,14 @@ pub fn pair_pressure(rho_i: f64, rho_j: f64, p_i: f64, p_j: f64) -> f64 {
 
 /// Force on i from j: `(V_i² + V_j²) F [η ṽ_ij − p̃_ij r_ij]`.
 #[inline(always)]
-pub fn pair_force(vol2_sum: f64, p_tilde: f64, eta: f64, f: f64, r_ij: DVec3, v_ij: DVec3) -> DVec3 {
+pub fn pair_force(
+    vol2_sum: f64,
+    p_tilde: f64,
+    eta: f64,
+    f: f64,
+    r_ij: DVec3,
+    v_ij: DVec3,
+) -> DVec3 {
     (vol2_sum * f) * (eta * v_ij - p_tilde * r_ij)
 }
 

@@ -1,8 +1,8 @@
 //! The pair passes of a step: the fused passes when the force field allows them
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
-use crate::halo::Halo;
 use super::{Simulation, ZeroRates};
+use crate::halo::Halo;
 use crate::particles::Field;
 use crate::passes::{fused, general, surface_stress};
 use glam::DVec3;
@@ -84,12 +84,7 @@ impl Simulation {
                 &mut self.nlist,
                 &mut self.fscratch,
             );
-            surface_stress::wall_force(
-                ff,
-                &mut self.particles,
-                &self.nlist,
-                &self.scratch.wall,
-            );
+            surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.scratch.wall);
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
             self.timings.colour += (t2 - t1).as_secs_f64();

@@ -1,10 +1,10 @@
 //! Keeping ghosts and neighbour lists valid: the rebuild (wrap, shrink-wrap, sort by cell,
 //! ghosts, lists) and the ghost refresh between rebuilds.
 
-use crate::halo::Halo;
 use super::Simulation;
 use crate::domain::Boundary;
 use crate::error::{Result, SphError};
+use crate::halo::Halo;
 use crate::neighbors::CellGrid;
 use crate::particles::Field;
 use std::time::Instant;

@@ -4,9 +4,9 @@
 use super::kernel_block::{kernel_block_dispatch, Block, BLOCK};
 use super::schedule::{layout, run_bands, Shared};
 use super::{FusedPair, FusedScratch};
-use rayon::prelude::*;
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
+use rayon::prelude::*;
 
 /// Pass A: ρ of owned particles (those whose self pair sums density) and the compact rows.
 /// Each pair of a forward candidate is evaluated once: `W_ij` goes to both density sums
@@ -244,4 +244,3 @@ impl RowPairs {
         }
     }
 }
-

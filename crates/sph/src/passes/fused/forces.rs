@@ -75,7 +75,6 @@ pub fn colour(
     });
 }
 
-
 /// What pass C reads of every particle (owned and ghost), each slice cut to the same
 /// length, so that one bounds check on a neighbour index covers every load.
 struct ForceInputs<'a> {
@@ -311,4 +310,3 @@ fn force_band<const HEAT: bool>(
         dew[i - lo] += dei;
     }
 }
-

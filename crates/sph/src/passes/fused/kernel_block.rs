@@ -96,7 +96,6 @@ pub(super) fn kernel_block_dispatch() -> KernelBlock {
     kernel_block
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,4 +134,3 @@ mod tests {
         }
     }
 }
-

@@ -154,7 +154,7 @@ pub fn table(ff: &ForceField) -> Option<Vec<FusedPair>> {
         if hs.iter().any(|&x| x != h) {
             return None;
         }
-            out.push(FusedPair {
+        out.push(FusedPair {
             h2: h * h,
             inv_h: 1.0 / h,
             w_norm: if e.rho_h > 0.0 { kernel.w_norm(h) } else { 0.0 },
@@ -199,7 +199,6 @@ pub fn stresses(dim: usize, p: &Particles, s: &mut FusedScratch) {
         .for_each(|(i, o)| *o = surfacetension_reference::stress(p.colour[i], dim));
 }
 
-
 /// [`mark_stressed`] when only the owned particles `active` can have a non-zero stress (the
 /// others' stresses are zero since list generation `gen`), and ghost `n + k` has the stress
 /// of `src[k]`: marks those and leaves the other marks false, without reading every stress.
@@ -235,4 +234,3 @@ pub fn mark_stressed(s: &mut FusedScratch) {
         .zip(stress.par_iter())
         .for_each(|(m, t)| *m = t.is_nonzero());
 }
-

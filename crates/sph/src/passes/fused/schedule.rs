@@ -182,4 +182,3 @@ pub(super) fn run_bands(nb: usize, band: &(impl Fn(usize) + Sync)) {
         }
     });
 }
-

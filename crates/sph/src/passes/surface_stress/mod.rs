@@ -19,8 +19,8 @@ use crate::particles::Particles;
 use crate::physics::surfacetension::Sym3;
 use crate::physics::wetting::{stress_of, StressForm, MAX_TYPES};
 use crate::wall_geometry::WallPoint;
-use particle::{particle, Ctx};
 use glam::DVec3;
+use particle::{particle, Ctx};
 use rayon::prelude::*;
 
 thread_local! {

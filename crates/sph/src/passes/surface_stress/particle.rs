@@ -205,4 +205,3 @@ fn pair_band_kappa(h: f64, s: f64, dim: usize) -> f64 {
         kappa
     })
 }
-
