@@ -373,9 +373,10 @@ fn chunk_loop(
     let loop_time = start.elapsed().as_secs_f64();
     let natoms = sim.particles.n_local();
     interp.output().message(&format!(
-        "Loop time of {} on 1 procs ({} threads) for {n} steps with {natoms} atoms",
+        "Loop time of {} on 1 procs ({} threads) for {n} steps with {natoms} atoms ({} passes)",
         meniscus_io::fmt_g(loop_time),
-        rayon::current_num_threads()
+        rayon::current_num_threads(),
+        sim.path()
     ));
     if post {
         let rate = if loop_time > 0.0 {

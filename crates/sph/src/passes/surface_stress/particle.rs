@@ -2,6 +2,7 @@
 //! normal reaction and the contact-line force (physics::wetting, "rigid walls").
 
 use crate::kernel::Kernel;
+use crate::physics::colorgradient;
 use crate::physics::surfacetension::Sym3;
 use crate::physics::wetting::{interface_stress, pair_band_normalisation, StressForm, MAX_TYPES};
 use crate::wall_geometry::{WallFrame, WallPoint};
@@ -36,10 +37,17 @@ pub(super) fn particle<I: Iterator<Item = (usize, f64)>>(
 ) -> (Sym3, DVec3, DVec3) {
     let ti = c.kind[i] as usize;
     let walls = c.form.rigid_walls;
-    if walls && c.rigid[ti] {
-        return (Sym3::default(), DVec3::ZERO, DVec3::ZERO);
-    }
     let xi = c.x[i];
+    if walls && c.rigid[ti] {
+        // a rigid wall has no stress and no wall force, but its colour vector is the colour
+        // pass's, as on the general path (it is an output: `dump ... c_colour`)
+        let inv_vol_i = 1.0 / c.vol[i];
+        let colour = pairs().fold(DVec3::ZERO, |acc, (j, f)| {
+            let a = alpha(ti, c.kind[j] as usize);
+            acc + colorgradient::pair_factor(a, c.vol[j], inv_vol_i, f) * (xi - c.x[j])
+        });
+        return (Sym3::default(), DVec3::ZERO, colour);
+    }
     let vol_i = c.vol[i];
     let inv_vol_i = 1.0 / vol_i;
     let mut g = [DVec3::ZERO; MAX_TYPES];
