@@ -4,7 +4,7 @@
 #
 #   bash bench/interleave.sh [-n RUNS] [-t THREADS] [-x NX] [-s STEPS] BIN...
 #
-# BIN: a `throughput` example binary (cargo build --release -p sph --example throughput; copy
+# BIN: a `throughput` example binary (cargo build --release -p research --example throughput; copy
 # target/release/examples/throughput aside before rebuilding the other version). Prints, per
 # binary, the best particle-steps/s over RUNS runs.
 set -eu

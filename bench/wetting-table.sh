@@ -21,7 +21,7 @@ shift $((OPTIND - 1))
 [ -n "$out" ] || { out=$(mktemp -d); trap 'rm -rf "$out"' EXIT; }
 mkdir -p "$out"
 root=$(cd "$(dirname "$0")/.." && pwd)
-(cd "$root" && cargo build --release -q -p sph --example wetting_scan)
+(cd "$root" && cargo build --release -q -p research --example wetting_scan)
 target=${CARGO_TARGET_DIR:-$root/target}
 case $target in /*) ;; *) target=$root/$target ;; esac
 bin=$target/release/examples/wetting_scan

@@ -10,7 +10,6 @@
 //! [`Simulation`], gives it particles, a [`ForceField`] and fixes, and drives it with
 //! [`Simulation::run`], observing it through [`Hooks`].
 
-pub mod cases;
 pub mod compression;
 pub mod domain;
 pub mod error;

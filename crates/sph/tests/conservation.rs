@@ -129,26 +129,6 @@ fn results_do_not_depend_on_thread_count() {
     );
 }
 
-/// The same contract on the lecture's contact-angle case (walls, the per-interface stress
-/// and its contact-line force, and the reference's stress with its colour pass), whose fused
-/// passes split each pair's work between the two particles' sums.
-#[test]
-fn contact_angle_case_does_not_depend_on_thread_count() {
-    for reference in [false, true] {
-        let build = || {
-            let case = sph::cases::WettingCase {
-                reference,
-                ..Default::default()
-            };
-            sph::cases::wetting(40, &case).0
-        };
-        assert!(
-            same_on_1_2_3_threads(30, build),
-            "reference {reference}: results differ"
-        );
-    }
-}
-
 /// The same contract in 3-D, and with particles that are never sorted by cell (the bands of
 /// the fused passes then follow whatever order the particles have).
 #[test]

@@ -153,7 +153,7 @@ fn square_relaxes_to_circle_2d() {
 /// ρ, η) in a periodic box 0.8³ at dx = 0.05 (R/dx = 5, 4096 particles), α = 0.2. Law:
 /// Δp = 2σ/R between inside (r < R − h) and outside (r > R + h), time-averaged over
 /// t ∈ [0.3, 0.6]. Tolerance 5 %: measured −3.3 % here and −0.3 % at R/dx = 7.5
-/// (`cargo run --release -p sph --example laplace3d -- 24 0.6`), the error of a kernel 3dx
+/// (`cargo run --release -p research --example laplace3d -- 24 0.6`), the error of a kernel 3dx
 /// wide on a radius of 5dx, converging with resolution.
 #[test]
 fn static_sphere_laplace_3d() {

@@ -5,6 +5,8 @@
 use sph::{NoHooks, Simulation};
 use std::time::Instant;
 
+mod cases;
+
 /// Arguments of `meniscus bench`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -90,8 +92,8 @@ fn pool(threads: usize) -> Result<rayon::ThreadPool, String> {
 
 fn build(a: &Args) -> Result<Simulation, String> {
     match a.case.as_str() {
-        "contact-angle" => Ok(sph::cases::contact_angle(a.nx, 0.5).0),
-        "square-to-sphere" => Ok(sph::cases::square_to_sphere(a.nx, 3)),
+        "contact-angle" => Ok(cases::contact_angle(a.nx)),
+        "square-to-sphere" => Ok(cases::square_to_sphere(a.nx, 3)),
         other => Err(format!(
             "unknown case '{other}' (contact-angle, square-to-sphere)"
         )),

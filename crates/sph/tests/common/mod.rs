@@ -1,5 +1,5 @@
-//! Builders shared by the validation tests: lattice boxes, densities and masses, and the
-//! multiphase stack (from `sph::cases`).
+//! Builders shared by the engine's integration tests: lattice boxes, densities and masses,
+//! and the multiphase stack.
 #![allow(dead_code)]
 
 use sph::lattice::{Lattice, LatticeStyle};
@@ -35,11 +35,25 @@ pub fn lattice_box(
     sim
 }
 
-pub use sph::cases::Phase;
+/// Per-type parameters of the multiphase stack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Phase {
+    /// Reference density ρ₀ (also the initial density).
+    pub rho0: f64,
+    /// Sound speed.
+    pub c0: f64,
+    /// Dynamic viscosity (unlike pairs take the harmonic mean).
+    pub eta: f64,
+    /// Tait exponent.
+    pub gamma: f64,
+    /// Background pressure (dimensionless).
+    pub pb: f64,
+}
 
-/// The reference's multiphase stack with cutoff `h`: with `surface`, the full stack of
-/// [`sph::cases::multiphase_stack`] (surface tension `alpha[i][j]`, 1-based types);
-/// without, only rhosum/multiphase + taitwater/multiphase (`alpha` unused).
+/// The reference's multiphase stack with cutoff `h` on all type pairs: with `surface`, the
+/// full stack (rhosum/multiphase 1, colorgradient 1, taitwater/multiphase, surfacetension;
+/// `alpha[i][j]` the tension of the i–j interface, 1-based types); without, only
+/// rhosum/multiphase + taitwater/multiphase (`alpha` unused).
 pub fn multiphase_stack(
     sim: &mut Simulation,
     h: f64,
@@ -47,21 +61,21 @@ pub fn multiphase_stack(
     alpha: &[Vec<f64>],
     surface: bool,
 ) {
-    if surface {
-        sph::cases::multiphase_stack(sim, h, phases, alpha);
-        return;
-    }
     let nt = sim.ntypes;
-    let styles = [
-        StyleEntry {
-            kind: StyleKind::RhoSumMultiphase,
-            every: 1,
-        },
-        StyleEntry {
-            kind: StyleKind::TaitWaterMultiphase,
-            every: 0,
-        },
-    ];
+    let entry = |kind, every| StyleEntry { kind, every };
+    let styles = if surface {
+        vec![
+            entry(StyleKind::RhoSumMultiphase, 1),
+            entry(StyleKind::ColorGradient, 1),
+            entry(StyleKind::TaitWaterMultiphase, 0),
+            entry(StyleKind::SurfaceTension, 0),
+        ]
+    } else {
+        vec![
+            entry(StyleKind::RhoSumMultiphase, 1),
+            entry(StyleKind::TaitWaterMultiphase, 0),
+        ]
+    };
     let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).unwrap();
     for i in 1..=nt {
         for j in i..=nt {
@@ -78,6 +92,13 @@ pub fn multiphase_stack(
                 Coeff::RhoSumMultiphase { h },
             )
             .unwrap();
+            if surface {
+                let c = Coeff::ColorGradient {
+                    h,
+                    alpha: alpha[i as usize][j as usize],
+                };
+                ff.set_coeff(StyleKind::ColorGradient, i, j, c).unwrap();
+            }
             let c = Coeff::TaitWaterMultiphase {
                 rho0: a.rho0,
                 c0: a.c0,
@@ -88,6 +109,10 @@ pub fn multiphase_stack(
             };
             ff.set_coeff(StyleKind::TaitWaterMultiphase, i, j, c)
                 .unwrap();
+            if surface {
+                let c = Coeff::SurfaceTension { h };
+                ff.set_coeff(StyleKind::SurfaceTension, i, j, c).unwrap();
+            }
         }
     }
     sim.forcefield = Some(ff);
@@ -138,25 +163,5 @@ impl<F: FnMut(&Simulation)> Hooks for EachStep<F> {
     fn end_of_step(&mut self, sim: &Simulation) -> sph::Result<Control> {
         (self.0)(sim);
         Ok(Control::Continue)
-    }
-}
-
-/// Runs `sim` to `t_end` in `samples` equal chunks and calls `f` after each chunk of the
-/// second half (the window over which the wetting tests average).
-pub fn each_late_sample(
-    sim: &mut Simulation,
-    t_end: f64,
-    samples: u64,
-    mut f: impl FnMut(&Simulation),
-) {
-    let per = (t_end / sim.dt).round() as u64 / samples;
-    sim.run(per, &mut NoHooks).unwrap();
-    for k in 1..samples {
-        for _ in 0..per {
-            sim.step(&mut NoHooks).unwrap();
-        }
-        if k >= samples / 2 {
-            f(sim);
-        }
     }
 }

@@ -1,6 +1,6 @@
 //! Young's balance on the right half of a running droplet, split by force.
 //!
-//! `cargo run --release -p sph --example contact_balance -- [key=value ...]` with the
+//! `cargo run --release -p research --example contact_balance -- [key=value ...]` with the
 //! droplet keys of `wetting_scan` (`nx=60 t=1 theta=160 r=0.3 start=cap c=auto samples=20`,
 //! or `gd= gw= dw=` for the pair tensions; `form=particleband` for each particle's own band
 //! weight in the contact-line force, the model up to session 7).
@@ -34,13 +34,13 @@
 mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
-use sph::cases::{self, WallModel, WettingCase};
+use research::{WallModel, WettingCase};
 use sph::*;
 
 /// The x-force summed over the fluid right of `axis`, of `sim`'s state evaluated under `case`
 /// (with the velocities zeroed when `at_rest`).
 fn right_half_fx(sim: &Simulation, nx: usize, case: &WettingCase, axis: f64, at_rest: bool) -> f64 {
-    let (mut probe, _) = cases::wetting(nx, case);
+    let (mut probe, _) = research::wetting(nx, case);
     // the running simulation's stress form (`form=particleband`)
     let form = sim.forcefield.as_ref().unwrap().stress_form();
     probe.forcefield.as_mut().unwrap().set_stress_form(form);
@@ -64,14 +64,14 @@ fn static_balance(
 ) {
     let dx = 1.0 / nx as f64;
     let axis = 0.5 * (1.0 + 6.0 * dx);
-    let (big_r, _) = cases::cap_of_half_disc_area(case.radius, theta_cap);
+    let (big_r, _) = research::cap_of_half_disc_area(case.radius, theta_cap);
     let gd = match case.wall {
         WallModel::Tensions { gd, .. } | WallModel::Angle { gd, .. } => gd,
     };
     let dp = gd / big_r;
     let height = big_r * (1.0 - theta_cap.to_radians().cos());
     let eval = |c: &WettingCase, jump: f64| {
-        let (mut sim, _) = cases::wetting(nx, c);
+        let (mut sim, _) = research::wetting(nx, c);
         let ff = sim.forcefield.as_mut().unwrap();
         ff.set_stress_form(form);
         let coeff = Coeff::TaitWaterMultiphase {
@@ -208,7 +208,7 @@ fn main() {
         static_balance(nx, &case, &no_tension, start_angle.unwrap_or(90.0), form);
         return;
     }
-    let (mut sim, ylo) = cases::wetting(nx, &case);
+    let (mut sim, ylo) = research::wetting(nx, &case);
     sim.forcefield.as_mut().unwrap().set_stress_form(form);
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;

@@ -1,7 +1,7 @@
 //! Droplet on a cylinder (curved rigid wall): contact angle against Young's law
 //! (docs/wetting-curved.md).
 //!
-//! `cargo run --release -p sph --example wetting_cylinder -- [key=value ...]` with
+//! `cargo run --release -p research --example wetting_cylinder -- [key=value ...]` with
 //! `nx=60 t=1.0 samples=20` and the wall model `theta=60` (angle input, `sph/contactangle`,
 //! with `gd=1`) or `gd=1 gw=1 dw=0.5` (pair tensions; used when `theta` is absent);
 //! `start=90` (angle of the initial droplet circle), `rc=0.2` (cylinder radius), `c=10`
@@ -29,10 +29,10 @@ use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSu
 use meniscus_analysis::contact_angle_curved::{
     contact_angle_on_circle, CircularWall, CurvedParams,
 };
-use sph::cases::cylinder::{
+use research::cylinder::{
     droplet_on_cylinder, droplet_on_tilted_wall, CylinderCase, TiltedCase, WallLattice,
 };
-use sph::cases::WallModel;
+use research::WallModel;
 use sph::wall_geometry::WallFrame;
 use sph::*;
 use std::io::Write;

@@ -1,6 +1,6 @@
 //! Benchmarks of the engine: kernels, neighbour search and whole steps of the lecture's
 //! contact-angle case (2-D) and square_to_sphere (3-D). Throughput is reported per particle
-//! step (criterion's "elements"). `cargo bench -p sph`
+//! step (criterion's "elements"). `cargo bench -p research`
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use sph::kernel::Kernel;
 use sph::neighbors::NeighborList;
@@ -34,7 +34,7 @@ fn kernels(c: &mut Criterion) {
 fn neighbour_search(c: &mut Criterion) {
     let mut g = c.benchmark_group("neighbours");
     for nx in [60usize, 121] {
-        let (mut sim, _) = sph::cases::contact_angle(nx, 0.5);
+        let (mut sim, _) = research::contact_angle(nx, 0.5);
         sim.setup(&mut NoHooks).unwrap();
         let n = sim.particles.n_local() as u64;
         let h = 3.0 / nx as f64;
@@ -50,14 +50,14 @@ fn steps(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     g.sample_size(10);
     for nx in [60usize, 121] {
-        let (mut sim, _) = sph::cases::contact_angle(nx, 0.5);
+        let (mut sim, _) = research::contact_angle(nx, 0.5);
         sim.setup(&mut NoHooks).unwrap();
         g.throughput(Throughput::Elements(sim.particles.n_local() as u64));
         g.bench_function(BenchmarkId::new("contact_angle_2d", nx), |b| {
             b.iter(|| sim.step(&mut NoHooks).unwrap())
         });
     }
-    let mut sim = sph::cases::square_to_sphere(20, 3);
+    let mut sim = research::square_to_sphere(20, 3);
     sim.setup(&mut NoHooks).unwrap();
     g.throughput(Throughput::Elements(sim.particles.n_local() as u64));
     g.bench_function(BenchmarkId::new("square_to_sphere_3d", 20), |b| {

@@ -11,14 +11,14 @@
 //! disc's surface are created (the kernel of a fluid particle reaches `h` into the wall; the
 //! wall density is held at ρ₀ by the rigid-wall model, so deeper particles are never seen).
 //!
-//! Physics as [`super::wetting`]: ρ = 1, c = 10 (default), η = 0.05, γ = 1, p_b = 0 for all
+//! Physics as [`crate::wetting()`]: ρ = 1, c = 10 (default), η = 0.05, γ = 1, p_b = 0 for all
 //! types; the wall held by `fix setforce 0 0 0` (group "wall"), which makes it a rigid wall of
 //! the corrected model; wall wetting by pair tensions or by the angle input
 //! (`sph/contactangle`); dt from the viscous, capillary (largest α) and acoustic limits.
 //! Without gravity the equilibrium is a circular arc meeting the cylinder at Young's angle.
 
-use super::WallModel;
-use crate::{DVec3, ParticleInit, Simulation};
+use crate::WallModel;
+use sph::{DVec3, ParticleInit, Simulation};
 use std::f64::consts::PI;
 
 /// The set-up of [`droplet_on_cylinder`].
@@ -144,7 +144,7 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
     let dx = case.side / nx as f64;
     let h = 3.0 * dx;
     let side = case.side;
-    let (mut sim, domain, lat) = super::wetting_box(2, side, side, dx);
+    let (mut sim, domain, lat) = crate::wetting::wetting_box(2, side, side, dx);
     let rc = case.cylinder_radius;
     let center = [0.5 * side, 0.4 * side];
     let (rd, dist) = drop_on_circle(rc, case.start_angle, case.drop_area);
@@ -187,8 +187,8 @@ pub fn droplet_on_cylinder(nx: usize, case: &CylinderCase) -> (Simulation, Cylin
             k += 1;
         }
     }
-    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
-    super::install_wetting_physics(
+    crate::wetting::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
+    crate::wetting::install_wetting_physics(
         &mut sim,
         case.wall,
         case.reference,
@@ -224,7 +224,7 @@ pub struct TiltedCase {
     /// Sound speed of every phase (default: 10).
     pub c0: f64,
     /// Initial shape: `None` the half-disc (default); `Some(θ)` the circular cap of the same
-    /// area meeting the wall at θ degrees ([`super::cap_of_half_disc_area`]).
+    /// area meeting the wall at θ degrees ([`crate::cap_of_half_disc_area`]).
     pub start_angle: Option<f64>,
     /// How the wall particles are placed: the lattice sites of the slab (default, a
     /// staircase) or rows parallel to the wall ([`WallLattice::Rows`]).
@@ -290,7 +290,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
     let dx = 1.0 / nx as f64;
     let h = 3.0 * dx;
     let [lx, ly] = case.box_size;
-    let (mut sim, domain, lat) = super::wetting_box(2, lx, ly, dx);
+    let (mut sim, domain, lat) = crate::wetting::wetting_box(2, lx, ly, dx);
     let len = lx.hypot(ly);
     let tangent = [lx / len, ly / len];
     let normal = [-tangent[1], tangent[0]];
@@ -309,7 +309,7 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
     // `origin`
     let (rd, yc) = match case.start_angle {
         None => (case.radius, 0.0),
-        Some(theta) => super::cap_of_half_disc_area(case.radius, theta),
+        Some(theta) => crate::cap_of_half_disc_area(case.radius, theta),
     };
     let rows = case.wall_lattice == WallLattice::Rows;
     for x in lat.points(domain.lo, domain.hi, 2, [false; 3]) {
@@ -369,8 +369,16 @@ pub fn droplet_on_tilted_wall(nx: usize, case: &TiltedCase) -> (Simulation, Tilt
             }
         }
     }
-    super::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
-    super::install_wetting_physics(&mut sim, case.wall, false, case.c0, dx, wall_bit, (0.0, 0));
+    crate::wetting::group_wall_and_fluid(&mut sim, wall_bit, fluid_bit);
+    crate::wetting::install_wetting_physics(
+        &mut sim,
+        case.wall,
+        false,
+        case.c0,
+        dx,
+        wall_bit,
+        (0.0, 0),
+    );
     let surface = [origin[0] + lift * normal[0], origin[1] + lift * normal[1]];
     (
         sim,
@@ -420,7 +428,7 @@ mod tests {
         }
         let area = g.drop_particles as f64 * dx * dx;
         assert!((area / CylinderCase::default().drop_area - 1.0).abs() < 0.03);
-        sim.run(0, &mut crate::NoHooks).unwrap();
+        sim.run(0, &mut sph::NoHooks).unwrap();
         let ff = sim.forcefield.as_ref().unwrap();
         assert_eq!(ff.rigid_types(), &[false, false, false, true]);
         // the ring wall: particles on circles inside R_c, the same wall area per depth
@@ -472,7 +480,7 @@ mod tests {
             let half_disc = 0.5 * PI * case.radius.powi(2);
             let area = drops as f64 * g.dx * g.dx;
             assert!((area / half_disc - 1.0).abs() < 0.05, "{area} {half_disc}");
-            sim.run(0, &mut crate::NoHooks).unwrap();
+            sim.run(0, &mut sph::NoHooks).unwrap();
             let ff = sim.forcefield.as_ref().unwrap();
             assert_eq!(ff.rigid_types(), &[false, false, false, true]);
         }
@@ -493,7 +501,7 @@ mod tests {
         let (b, gb) = droplet_on_tilted_wall(nx, &rows);
         assert_eq!(ga, gb);
         let (pa, pb) = (&a.particles, &b.particles);
-        let fluid = |p: &crate::Particles| -> Vec<(u32, [i64; 2])> {
+        let fluid = |p: &sph::Particles| -> Vec<(u32, [i64; 2])> {
             let mut v: Vec<_> = (0..p.n_local())
                 .filter(|&i| p.kind[i] != 3)
                 .map(|i| {

@@ -14,7 +14,7 @@ use sph::*;
 fn lecture_cases_run_and_wet() {
     for (alpha_dw, young) in [(1.5, 120.0), (0.5, 60.0)] {
         let nx = 40;
-        let (mut sim, ylo) = sph::cases::contact_angle(nx, alpha_dw);
+        let (mut sim, ylo) = research::contact_angle(nx, alpha_dw);
         let mass = |s: &Simulation, k: u32| -> (f64, usize) {
             let p = &s.particles;
             let sel: Vec<usize> = (0..p.n_local()).filter(|&i| p.kind[i] == k).collect();

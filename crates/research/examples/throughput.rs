@@ -1,5 +1,5 @@
 //! Quick throughput probe:
-//! `cargo run --release -p sph --example throughput -- NX STEPS THREADS [SKIN_H] [ref]`
+//! `cargo run --release -p research --example throughput -- NX STEPS THREADS [SKIN_H] [ref]`
 //! on the lecture's contact-angle case (case 2); `ref` selects the reference's surface stress
 //! (`sph/surfacetension reference`) instead of the corrected default.
 fn main() {
@@ -14,9 +14,9 @@ fn main() {
         .build()
         .unwrap();
     pool.install(|| {
-        let (mut sim, _) = sph::cases::wetting(
+        let (mut sim, _) = research::wetting(
             nx,
-            &sph::cases::WettingCase {
+            &research::WettingCase {
                 reference,
                 ..Default::default()
             },

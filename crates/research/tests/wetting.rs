@@ -16,13 +16,13 @@ use meniscus_analysis::contact_angle::{
     contact_angle, ContactAngle, ContactAngleParams, WallSurface,
 };
 use meniscus_analysis::sessile::{fit_droplet_profile, ProfileFit};
-use sph::cases::{self, WallModel, WettingCase};
+use research::{WallModel, WettingCase};
 use sph::*;
 
 /// Runs `case` at `nx` to `t_end` and returns the mean circle-fit angle over the second half
 /// (10 samples) and the largest fluid speed seen there.
 fn angle(nx: usize, case: &WettingCase, t_end: f64) -> (f64, f64) {
-    let (mut sim, ylo) = cases::wetting(nx, case);
+    let (mut sim, ylo) = research::wetting(nx, case);
     let mut acc = Vec::new();
     let mut umax: f64 = 0.0;
     each_late_sample(&mut sim, t_end, 20, |sim| {
@@ -137,7 +137,7 @@ fn cap_start_has_the_area_and_the_angle() {
     let r = 0.1875;
     let area0 = 0.5 * std::f64::consts::PI * r * r;
     for theta in [20.0, 30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0, 160.0] {
-        let (big_r, yc) = cases::cap_of_half_disc_area(r, theta);
+        let (big_r, yc) = research::cap_of_half_disc_area(r, theta);
         let t = f64::to_radians(theta);
         assert!((big_r * big_r * (t - t.sin() * t.cos()) / area0 - 1.0).abs() < 1e-12);
         assert!(((-yc / big_r).acos() - t).abs() < 1e-12);
@@ -145,7 +145,7 @@ fn cap_start_has_the_area_and_the_angle() {
             start_angle: Some(theta),
             ..WettingCase::default()
         };
-        let (sim, ylo) = cases::wetting(NX, &case);
+        let (sim, ylo) = research::wetting(NX, &case);
         let p = &sim.particles;
         let m = p.n_local();
         let dx = 1.0 / NX as f64;
@@ -210,8 +210,8 @@ fn prescribed_150_degrees_from_a_135_degree_cap() {
         gd: 1.0,
     };
     let mut case = from_cap(wall, 135.0, 0.3);
-    let r_eq = cases::cap_of_half_disc_area(0.3, 150.0).0;
-    case.c0 = cases::laplace_sound_speed(1.0, r_eq, 1.0, 0.01, 2);
+    let r_eq = research::cap_of_half_disc_area(0.3, 150.0).0;
+    case.c0 = research::laplace_sound_speed(1.0, r_eq, 1.0, 0.01, 2);
     let (got, umax) = angle(40, &case, 0.5);
     println!(
         "prescribed 150° from a 135° cap, c = {:.1}: measured {got:.2}°, u_max {umax:.3}",
@@ -260,7 +260,7 @@ fn reference_keyword_keeps_the_reference_miss() {
 fn corrected_wetting_fused_matches_general() {
     // also with the option `mirror_wall_pressure`, which both paths implement
     let run = |fused: bool, mirror: bool| {
-        let (mut sim, _) = cases::wetting(30, &tensions(1.0, 1.0, 0.5));
+        let (mut sim, _) = research::wetting(30, &tensions(1.0, 1.0, 0.5));
         sim.fused_enabled = fused;
         let ff = sim.forcefield.as_mut().unwrap();
         ff.set_stress_form(StressForm {
@@ -363,7 +363,7 @@ fn rigid_walls_are_detected_from_setforce() {
             reference,
             ..tensions(1.0, 1.0, 0.5)
         };
-        let (mut sim, _) = cases::wetting(20, &case);
+        let (mut sim, _) = research::wetting(20, &case);
         sim.run(0, &mut NoHooks).unwrap();
         let ff = sim.forcefield.as_ref().unwrap();
         assert_eq!(ff.rigid_types(), &[false, false, false, true]);
@@ -401,7 +401,7 @@ fn right_half_forces(
         start_angle: Some(theta_cap),
         ..WettingCase::default()
     };
-    let (mut sim, _) = cases::wetting(nx, &case);
+    let (mut sim, _) = research::wetting(nx, &case);
     if let Some(form) = form {
         sim.forcefield.as_mut().unwrap().set_stress_form(form);
     }
@@ -511,7 +511,7 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
         start_angle: Some(90.0),
         ..WettingCase::default()
     };
-    let (mut sim, ylo) = cases::wetting(nx, &case);
+    let (mut sim, ylo) = research::wetting(nx, &case);
     let dx = 1.0 / nx as f64;
     let ell = (1.0 / g).sqrt();
     let (mut height, mut width, mut theta, mut k) = (0.0, 0.0, 0.0, 0.0);
@@ -565,7 +565,7 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
 fn pair_band_and_background_pressure_lower_the_spurious_currents() {
     let nx = 40;
     let run = |case: &WettingCase, form: StressForm| {
-        let (mut sim, ylo) = cases::wetting(nx, case);
+        let (mut sim, ylo) = research::wetting(nx, case);
         sim.forcefield.as_mut().unwrap().set_stress_form(form);
         let (mut u, mut theta, mut k) = (0.0, 0.0, 0.0);
         each_late_sample(&mut sim, 0.6, 20, |sim| {
@@ -583,8 +583,8 @@ fn pair_band_and_background_pressure_lower_the_spurious_currents() {
         start_angle: Some(60.0),
         ..tensions(1.0, 1.0, 0.5)
     };
-    let dt = cases::wetting(nx, &lecture).0.dt;
-    let p_bg = cases::stable_background_pressure(1.0 / nx as f64, dt, 1.0);
+    let dt = research::wetting(nx, &lecture).0.dt;
+    let p_bg = research::stable_background_pressure(1.0 / nx as f64, dt, 1.0);
     let damped = WettingCase {
         background_pressure: Some(p_bg),
         ..lecture
@@ -622,7 +622,7 @@ fn sliding_force(nx: usize, pitch: f64, shift: f64) -> f64 {
         wall_pitch: pitch,
         ..WettingCase::default()
     };
-    let (mut sim, _) = cases::wetting(nx, &case);
+    let (mut sim, _) = research::wetting(nx, &case);
     let dx = 1.0 / nx as f64;
     let side = sim.domain.hi.x - sim.domain.lo.x;
     let p = &mut sim.particles;

@@ -1,7 +1,7 @@
-//! A 3-D sessile droplet on a flat wall (`cases::wetting` with `dim = 3`): contact angle
+//! A 3-D sessile droplet on a flat wall (`research::wetting` with `dim = 3`): contact angle
 //! against Young's law.
 //!
-//! `cargo run --release -p sph --example wetting3d -- [key=value ...]` with `nx=30 t=0.5`,
+//! `cargo run --release -p research --example wetting3d -- [key=value ...]` with `nx=30 t=0.5`,
 //! `theta=60` (angle as input) or `gd=1 gw=1 dw=0.5` (pair tensions), `start=cap|ANGLE` (a
 //! spherical cap of the hemisphere's volume at the target angle, default, or at ANGLE degrees),
 //! `r=0.2` (hemisphere radius), `height=0.6` (distance between the wall surfaces), `side=1`
@@ -20,7 +20,7 @@ mod common;
 
 use meniscus_analysis::contact_angle::{ContactAngleParams, WallSurface};
 use meniscus_analysis::contact_angle_3d::{contact_angle_3d, ContactAngle3d};
-use sph::cases::{self, WettingCase};
+use research::WettingCase;
 use sph::*;
 
 /// The sphere fit of the droplet (type 2) on the bottom wall (type 3, surface at `zlo`).
@@ -51,8 +51,8 @@ fn main() {
         // the droplet's Laplace pressure 2α/R compresses it by 2α/(R ρ c²): 12 % at 120° with
         // c = 10 and r = 0.2, twice the 2-D droplet's, so the sound speed follows from it
         Some("auto") => {
-            let r_eq = cases::cap_of_hemisphere_volume(r, young).0;
-            cases::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.02), 3).max(10.0)
+            let r_eq = research::cap_of_hemisphere_volume(r, young).0;
+            research::laplace_sound_speed(gd, r_eq, 1.0, num("delta", 0.02), 3).max(10.0)
         }
         _ => num("c", 10.0),
     };
@@ -69,7 +69,7 @@ fn main() {
         background_pressure: kv.get("pbg").map(|v| v.parse().expect("pbg=P")),
         ..WettingCase::default()
     };
-    let (mut sim, zlo) = cases::wetting(nx, &case);
+    let (mut sim, zlo) = research::wetting(nx, &case);
     // the partial forms of docs/wetting.md for diagnosis: `summed` lets the wall particles sum
     // their density like the fluid instead of holding ρ₀
     let form = kv.get("form").cloned().unwrap_or_else(|| "corr".into());

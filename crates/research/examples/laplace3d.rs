@@ -1,5 +1,5 @@
 //! Static spherical droplet in 3-D: pressure jump against 2σ/R at a chosen resolution.
-//! `cargo run --release -p sph --example laplace3d -- NX [T_END]`
+//! `cargo run --release -p research --example laplace3d -- NX [T_END]`
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::*;
 
@@ -38,7 +38,7 @@ fn main() {
     } else {
         r0
     };
-    let ph = sph::cases::Phase {
+    let ph = research::Phase {
         rho0: 1.0,
         c0: 10.0,
         eta,
@@ -46,7 +46,7 @@ fn main() {
         pb: 0.0,
     };
     let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    sph::cases::multiphase_stack(&mut sim, h, &[ph, ph], &a);
+    research::multiphase_stack(&mut sim, h, &[ph, ph], &a);
     sim.add_fix(NamedFix {
         id: "i".into(),
         group: 1,

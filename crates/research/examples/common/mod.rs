@@ -42,8 +42,8 @@ impl Args {
 
 /// The wall model of the arguments and its Young angle: `theta=` (the angle input, with
 /// `gd=`) or the pair tensions `gd= gw= dw=` (default 1, 1, 0.5: the lecture's case 2).
-pub fn wall_model(kv: &Args) -> (sph::cases::WallModel, f64) {
-    use sph::cases::WallModel;
+pub fn wall_model(kv: &Args) -> (research::WallModel, f64) {
+    use research::WallModel;
     let gd = kv.num("gd", 1.0);
     if kv.has("theta") {
         let theta = kv.num("theta", 90.0);
@@ -69,18 +69,18 @@ pub fn start_angle(kv: &Args, young: f64, default: &str) -> Option<f64> {
 /// Laplace pressure of the equilibrium cap (density within `delta`, default 1 %) and the
 /// interface-stress condition at this spacing for the largest tension, never below the
 /// lecture's 10; default 10.
-pub fn sound_speed(kv: &Args, nx: usize, wall: sph::cases::WallModel, young: f64) -> f64 {
-    use sph::cases::{self, WallModel};
+pub fn sound_speed(kv: &Args, nx: usize, wall: research::WallModel, young: f64) -> f64 {
+    use research::WallModel;
     if kv.get("c").map(String::as_str) != Some("auto") {
         return kv.num("c", 10.0);
     }
-    let r_eq = cases::cap_of_half_disc_area(kv.num("r", 0.1875), young).0;
+    let r_eq = research::cap_of_half_disc_area(kv.num("r", 0.1875), young).0;
     let (gd, amax) = match wall {
         WallModel::Tensions { gd, gw, dw } => (gd, gd.max(gw).max(dw)),
         WallModel::Angle { gd, .. } => (gd, gd),
     };
-    cases::laplace_sound_speed(gd, r_eq, 1.0, kv.num("delta", 0.01), 2)
-        .max(cases::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
+    research::laplace_sound_speed(gd, r_eq, 1.0, kv.num("delta", 0.01), 2)
+        .max(research::interface_sound_speed(amax, 1.0 / nx as f64, 1.0))
         .max(10.0)
 }
 

@@ -1,9 +1,9 @@
 //! Spurious currents of a static droplet, free or on a wall, with an energy budget.
 //!
-//! `cargo run --release -p sph --example spurious -- [key=value ...]` with `nx=60 t=1 r=0.25
+//! `cargo run --release -p research --example spurious -- [key=value ...]` with `nx=60 t=1 r=0.25
 //! alpha=1 eta=0.05 c=10 gamma=1 pb=0 samples=20 form=corr|ref budget=1 every=10`; `wall=θ`
 //! puts a cap of angle θ (the angle as input, the cap's area that of the half-disc r = 0.1875)
-//! on the lecture's wall (`sph::cases::wetting`) instead of the free droplet (`r`, `alpha`
+//! on the lecture's wall (`research::wetting`) instead of the free droplet (`r`, `alpha`
 //! then unused; `pb` and `gamma` still apply), and `profile=1` prints, for that wall case's
 //! initial lattice, the discrete tension Σ dx|g| per particle row above the wall and exits.
 //!
@@ -22,7 +22,7 @@
 //! every `every` steps) says which force feeds it, and where ("near": within 2h of the free
 //! interface, or within 3h of the wall surface). docs/wetting.md §6.1 has the numbers.
 
-use sph::cases::{multiphase_stack, Phase};
+use research::{multiphase_stack, Phase};
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::*;
 
@@ -36,7 +36,7 @@ struct Setup {
     alpha: f64,
     ph: Phase,
     reference: bool,
-    /// The droplet on a wall (`sph::cases::wetting`, a cap at θ) instead of the free droplet.
+    /// The droplet on a wall (`research::wetting`, a cap at θ) instead of the free droplet.
     wall: Option<f64>,
 }
 
@@ -55,7 +55,7 @@ fn physics(sim: &mut Simulation, s: &Setup, alpha: f64, eta: f64) {
     let ph = Phase { eta, ..s.ph };
     let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
     if s.reference {
-        sph::cases::multiphase_stack_with(
+        research::multiphase_stack_with(
             sim,
             3.0 * dx,
             &[ph, ph],
@@ -70,9 +70,9 @@ fn physics(sim: &mut Simulation, s: &Setup, alpha: f64, eta: f64) {
 
 /// The wetting case of `wall=THETA` (a cap at θ on the lecture's wall, the angle as input)
 /// with tension `alpha` (0: no surface tension at all).
-fn wetting_case(s: &Setup, theta: f64, alpha: f64) -> sph::cases::WettingCase {
-    sph::cases::WettingCase {
-        wall: sph::cases::WallModel::Angle { theta, gd: alpha },
+fn wetting_case(s: &Setup, theta: f64, alpha: f64) -> research::WettingCase {
+    research::WettingCase {
+        wall: research::WallModel::Angle { theta, gd: alpha },
         reference: s.reference,
         c0: s.ph.c0,
         start_angle: Some(theta),
@@ -88,7 +88,7 @@ fn build_with(s: &Setup, alpha: f64, eta: f64) -> Simulation {
         physics(&mut sim, s, alpha, eta);
         return sim;
     };
-    let (mut sim, _) = sph::cases::wetting(s.nx, &wetting_case(s, theta, alpha));
+    let (mut sim, _) = research::wetting(s.nx, &wetting_case(s, theta, alpha));
     set_eos(&mut sim, s, eta);
     sim
 }
@@ -118,7 +118,7 @@ fn set_eos(sim: &mut Simulation, s: &Setup, eta: f64) {
 
 fn build(s: &Setup) -> Simulation {
     if let Some(theta) = s.wall {
-        let mut sim = sph::cases::wetting(s.nx, &wetting_case(s, theta, s.alpha)).0;
+        let mut sim = research::wetting(s.nx, &wetting_case(s, theta, s.alpha)).0;
         set_eos(&mut sim, s, s.ph.eta);
         return sim;
     }

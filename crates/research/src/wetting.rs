@@ -1,112 +1,14 @@
-//! Ready-made cases built through the public API, shared by tests, benchmarks and the
-//! `meniscus bench` command: the same set-ups the reference examples build with scripts.
+//! The lecture's contact-angle case and its variants: a droplet on flat walls, in 2-D or
+//! 3-D, with pair tensions or an angle input, gravity, another start shape, a background
+//! pressure or a wall out of step with the lattice.
 
-use crate::fixes::{Fix, NamedFix, Value};
-use crate::forcefield::{Coeff, ForceField, StyleEntry};
-use crate::lattice::{Lattice, LatticeStyle};
-use crate::physics::StyleKind;
-use crate::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
-
-pub mod cylinder;
-
-/// Per-type parameters of the multiphase stack.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Phase {
-    /// Reference density ρ₀ (also the initial density).
-    pub rho0: f64,
-    /// Sound speed.
-    pub c0: f64,
-    /// Dynamic viscosity (unlike pairs take the harmonic mean).
-    pub eta: f64,
-    /// Tait exponent.
-    pub gamma: f64,
-    /// Background pressure (dimensionless).
-    pub pb: f64,
-}
-
-/// Installs the reference's multiphase stack (rhosum/multiphase 1, colorgradient 1,
-/// taitwater/multiphase, surfacetension) with cutoff `h` on all type pairs; `alpha[i][j]` is
-/// the tension of the i–j interface (1-based; like pairs usually 0).
-pub fn multiphase_stack(sim: &mut Simulation, h: f64, phases: &[Phase], alpha: &[Vec<f64>]) {
-    multiphase_stack_with(sim, h, phases, alpha, StyleKind::SurfaceTension, false);
-}
-
-/// [`multiphase_stack`] with the given surface-tension style (`SurfaceTension` or
-/// `SurfaceTensionReference`) and optionally `sph/contactangle` on the `pair_style` line.
-pub fn multiphase_stack_with(
-    sim: &mut Simulation,
-    h: f64,
-    phases: &[Phase],
-    alpha: &[Vec<f64>],
-    surface: StyleKind,
-    contact_angle: bool,
-) {
-    let nt = sim.ntypes;
-    let mut styles = vec![
-        StyleEntry {
-            kind: StyleKind::RhoSumMultiphase,
-            every: 1,
-        },
-        StyleEntry {
-            kind: StyleKind::ColorGradient,
-            every: 1,
-        },
-        StyleEntry {
-            kind: StyleKind::TaitWaterMultiphase,
-            every: 0,
-        },
-        StyleEntry {
-            kind: surface,
-            every: 0,
-        },
-    ];
-    if contact_angle {
-        styles.push(StyleEntry {
-            kind: StyleKind::ContactAngle,
-            every: 0,
-        });
-    }
-    let mut ff = ForceField::new(sim.domain.dim, nt as usize, &styles).expect("valid styles");
-    for i in 1..=nt {
-        for j in i..=nt {
-            let (a, b) = (phases[i as usize - 1], phases[j as usize - 1]);
-            let eta = if a.eta + b.eta > 0.0 {
-                2.0 * a.eta * b.eta / (a.eta + b.eta)
-            } else {
-                0.0
-            };
-            let set =
-                |ff: &mut ForceField, k, c| ff.set_coeff(k, i, j, c).expect("valid coefficients");
-            set(
-                &mut ff,
-                StyleKind::RhoSumMultiphase,
-                Coeff::RhoSumMultiphase { h },
-            );
-            set(
-                &mut ff,
-                StyleKind::ColorGradient,
-                Coeff::ColorGradient {
-                    h,
-                    alpha: alpha[i as usize][j as usize],
-                },
-            );
-            set(
-                &mut ff,
-                StyleKind::TaitWaterMultiphase,
-                Coeff::TaitWaterMultiphase {
-                    rho0: a.rho0,
-                    c0: a.c0,
-                    eta,
-                    gamma: a.gamma,
-                    h,
-                    pb: a.pb,
-                },
-            );
-            set(&mut ff, surface, Coeff::SurfaceTension { h });
-        }
-    }
-    sim.forcefield = Some(ff);
-}
+use crate::sizing::cap_of_half_ball;
+use crate::stack::{multiphase_stack_with, Phase};
+use sph::fixes::{Fix, NamedFix, Value};
+use sph::forcefield::Coeff;
+use sph::lattice::{Lattice, LatticeStyle};
+use sph::physics::StyleKind;
+use sph::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
 
 /// The lecture's contact-angle case (reference example contact_angle): box (1 + 6dx)² with
 /// `lattice sq dx origin 0.5 0.5`, three wall rows (type 3) at the bottom and top, gas
@@ -182,7 +84,7 @@ pub struct WettingCase {
     /// level. A uniform pressure exerts no force on a continuum, but in SPH it acts on every
     /// particle whose neighbours are not evenly spaced, pushing it towards even spacing; a
     /// higher level damps the particle-scale vortex at the contact line (docs/wetting.md
-    /// §6.1; [`stable_background_pressure`] gives the largest level the time step allows).
+    /// §6.1; [`crate::stable_background_pressure`] gives the largest level the time step allows).
     pub background_pressure: Option<f64>,
     /// Dimension, 2 or 3 (default: 2). In 3-D the box is periodic in x and y with lateral
     /// side 1 (`nx` lattice sites), the walls are three particle layers at the bottom and top
@@ -225,74 +127,6 @@ impl Default for WettingCase {
             wall_pitch: 1.0,
         }
     }
-}
-
-/// The largest background pressure that the time step `dt` keeps stable at spacing `dx` and
-/// density `rho`: `p = ρ (0.4 dx/dt)²`. A uniform pressure p acts on the particle arrangement
-/// like a sound speed √(p/ρ) on the particle scale (the force on a particle displaced from
-/// even spacing grows with p/dx), so explicit integration needs √(p/ρ)·dt/dx below about
-/// 2/π ≈ 0.64 (measured: at nx = 60 a level of 2500, √(p/ρ)dt/dx = 0.66, went unstable); 0.4
-/// keeps a margin. With the capillary step `dt = ¼√(ρdx³/(6α))` this is `p = 15.4 α/dx`.
-pub fn stable_background_pressure(dx: f64, dt: f64, rho: f64) -> f64 {
-    rho * (0.4 * dx / dt).powi(2)
-}
-
-/// The circular cap of area π r²/2 (the half-disc of radius `r`) meeting a wall at `theta_deg`
-/// (through the cap): returns its circle radius R and the height of its centre above the wall,
-/// −R cos θ. The cap's area is R²(θ − sin θ cos θ).
-pub fn cap_of_half_disc_area(r: f64, theta_deg: f64) -> (f64, f64) {
-    assert!(
-        theta_deg > 0.0 && theta_deg < 180.0,
-        "cap angle {theta_deg}° outside (0°, 180°)"
-    );
-    let t = theta_deg.to_radians();
-    let big_r = r * (0.5 * std::f64::consts::PI / (t - t.sin() * t.cos())).sqrt();
-    (big_r, -big_r * t.cos())
-}
-
-/// The spherical cap of the volume 2π r³/3 (the hemisphere of radius `r`) meeting a wall at
-/// `theta_deg` (through the cap): returns its sphere radius R and the height of its centre
-/// above the wall, −R cos θ. The cap's volume is (π R³/3)(2 + cos θ)(1 − cos θ)².
-pub fn cap_of_hemisphere_volume(r: f64, theta_deg: f64) -> (f64, f64) {
-    assert!(
-        theta_deg > 0.0 && theta_deg < 180.0,
-        "cap angle {theta_deg}° outside (0°, 180°)"
-    );
-    let c = theta_deg.to_radians().cos();
-    let big_r = r * (2.0 / ((2.0 + c) * (1.0 - c).powi(2))).cbrt();
-    (big_r, -big_r * c)
-}
-
-/// The cap of the case's initial droplet at `theta_deg` in dimension `dim`: the area of the
-/// half-disc (2-D) or the volume of the hemisphere (3-D) of radius `r`.
-pub fn cap_of_half_ball(r: f64, theta_deg: f64, dim: usize) -> (f64, f64) {
-    if dim == 3 {
-        cap_of_hemisphere_volume(r, theta_deg)
-    } else {
-        cap_of_half_disc_area(r, theta_deg)
-    }
-}
-
-/// The sound speed that keeps the density of a droplet of radius `radius` within `delta` of ρ
-/// under its Laplace pressure σκ, κ = (d − 1)/R: `c = √(σκ/(ρ δ))`. This is the weakly
-/// compressible condition of Morris, Fox & Zhu (1997), `c² ≥ (pressure scale)/(ρ δ)`, with the
-/// capillary pressure as the scale. The lecture's c = 10 with α = 1 gives δ = 5–7 % for its
-/// droplet at 120°–150°, and the wetting error that follows from it (docs/wetting.md §5).
-pub fn laplace_sound_speed(alpha: f64, radius: f64, rho: f64, delta: f64, dim: usize) -> f64 {
-    (alpha * (dim as f64 - 1.0) / (radius * rho * delta)).sqrt()
-}
-
-/// The sound speed below which the interface layers of a stress-based surface tension go
-/// under net tension at spacing `dx`. An interface particle carries a surface stress |c| of
-/// about 0.5 α/dx (h = 3dx; largest |c| 64 at nx = 121, 128 at nx = 241 in the lecture's case)
-/// against the background pressure ρc² of the lecture's EOS (γ = 1, p_b = 0): at nx = 241 with
-/// c = 10 that is 128 against 100, and the interface particles clump (docs/wetting.md §5). This
-/// returns the c that keeps α/(ρc²dx) at the lecture's own nx = 121, c = 10 value, 1.21 (stress
-/// 0.64 of the background pressure), where the lecture's case is known to work:
-/// `c = 10 √(α/(ρ · 121 dx))`, so c ∝ dx^(−1/2) (7.07, 10, 14.14 at nx = 60, 121, 241 for
-/// α = 1). The program warns at set-up where the ratio passes 1 (sph::compression).
-pub fn interface_sound_speed(alpha: f64, dx: f64, rho: f64) -> f64 {
-    10.0 * (alpha / (rho * 121.0 * dx)).sqrt()
 }
 
 /// The lecture's contact-angle geometry (see [`contact_angle`]) with any wall model, the
@@ -456,7 +290,7 @@ pub(crate) fn group_wall_and_fluid(sim: &mut Simulation, wall_bit: u32, fluid_bi
     }
 }
 
-/// The physics of the wetting cases ([`wetting`], [`cylinder`]): three phases of ρ = 1, c0,
+/// The physics of the wetting cases ([`wetting`], [`crate::cylinder`]): three phases of ρ = 1, c0,
 /// η = 0.05, γ = 1, p_b = 0 (gas 1, droplet 2, wall 3), h = 3dx, the wall model's tensions
 /// (with `sph/contactangle` for an angle input), the wall group held by `fix setforce 0 0 0`
 /// as the reference's scripts hold theirs (so the rigid-wall model finds it), gravity `g`
@@ -545,56 +379,6 @@ pub(crate) fn install_wetting_physics(
         timestep::capillary(dx, 1.0, tmax),
         timestep::acoustic(dx, c0),
     ]);
-}
-
-/// The reference's square_to_sphere case: a square (2-D) or cube (3-D) of side 0.4 (type 2)
-/// in a periodic unit box of type 1, ρ = 1, c = 10, η = 0.05, γ = 7, α = 0.2, h = 3dx,
-/// `nx` particles per unit length (lattice without origin shift, as the reference).
-pub fn square_to_sphere(nx: usize, dim: usize) -> Simulation {
-    let dx = 1.0 / nx as f64;
-    let h = 3.0 * dx;
-    let hi = DVec3::new(1.0, 1.0, if dim == 3 { 1.0 } else { 1e-3 });
-    let lo = if dim == 3 {
-        DVec3::ZERO
-    } else {
-        DVec3::new(0.0, 0.0, -1e-3)
-    };
-    let domain = Domain::new(dim, lo, hi, [Boundary::Periodic; 3]);
-    let mut sim = Simulation::new(domain.clone(), 2, false).expect("valid box");
-    let style = if dim == 2 {
-        LatticeStyle::Sq
-    } else {
-        LatticeStyle::Sc
-    };
-    let lat = Lattice::new(style, dx, false, dim);
-    for x in lat.points(lo, hi, dim, [false; 3]) {
-        let d = x - DVec3::new(0.5, 0.5, 0.5);
-        let inside = d.x.abs() <= 0.2 && d.y.abs() <= 0.2 && (dim == 2 || d.z.abs() <= 0.2);
-        let mut p = ParticleInit::new(x, if inside { 2 } else { 1 }, 0);
-        p.rho = 1.0;
-        p.mass = dx.powi(dim as i32);
-        sim.add_particle(p).expect("valid particle");
-    }
-    let ph = Phase {
-        rho0: 1.0,
-        c0: 10.0,
-        eta: 0.05,
-        gamma: 7.0,
-        pb: 0.0,
-    };
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, 0.2], vec![0.0, 0.2, 0.0]];
-    multiphase_stack(&mut sim, h, &[ph, ph], &a);
-    sim.add_fix(NamedFix {
-        id: "integrate".into(),
-        group: 1,
-        fix: Fix::Meso,
-    });
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, 1.0, 0.05),
-        timestep::capillary(dx, 1.0, 0.2),
-        timestep::acoustic(dx, 10.0),
-    ]);
-    sim
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
 //! Droplet on a wall (the lecture's contact_angle case): contact angle against Young's law.
 //!
-//! `cargo run --release -p sph --example wetting_scan -- [key=value ...]` with
+//! `cargo run --release -p research --example wetting_scan -- [key=value ...]` with
 //! `nx=60 t=0.5 gd=1 gw=1 dw=0.5` (pair tensions) or `theta=60` (angle as input),
 //! `form=corr|ref|iso|split|pi|summed|nearest|mirror|particleband` (corrected stress, the reference's
 //! `sph/surfacetension/reference`, or the partial corrections of docs/wetting.md: full
@@ -10,9 +10,9 @@
 //! `StressForm::mirror_wall_pressure`; or with each particle's own band weight in the
 //! contact-line force, `StressForm::pair_band` false, the model up to session 7), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
-//! `delta=0.01`, and `cases::interface_sound_speed` at this spacing, never below 10),
+//! `delta=0.01`, and `research::interface_sound_speed` at this spacing, never below 10),
 //! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,
-//! `WettingCase::background_pressure`; auto: `cases::stable_background_pressure` of the run's
+//! `WettingCase::background_pressure`; auto: `research::stable_background_pressure` of the run's
 //! time step; default the lecture's p_b = 0, p = ρc²), `dtalpha=A` (capillary time-step limit
 //! with tension A instead of the largest), `start=disc|cap|ANGLE` (initial shape: the
 //! lecture's half-disc, default; a circular cap of the same area at the target angle θ or
@@ -25,7 +25,7 @@ mod common;
 
 use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
 use meniscus_analysis::sessile::fit_droplet_profile;
-use sph::cases::{self, WettingCase};
+use research::WettingCase;
 use sph::*;
 
 fn main() {
@@ -54,9 +54,9 @@ fn main() {
         None => case,
         // the largest level the time step allows (a first build gives the step)
         Some("auto") => WettingCase {
-            background_pressure: Some(cases::stable_background_pressure(
+            background_pressure: Some(research::stable_background_pressure(
                 1.0 / nx as f64,
-                cases::wetting(nx, &case).0.dt,
+                research::wetting(nx, &case).0.dt,
                 1.0,
             )),
             ..case
@@ -66,7 +66,7 @@ fn main() {
             ..case
         },
     };
-    let (mut sim, ylo) = cases::wetting(nx, &case);
+    let (mut sim, ylo) = research::wetting(nx, &case);
     let custom = |per_interface, full_isotropic, rigid_walls| StressForm {
         per_interface,
         full_isotropic,

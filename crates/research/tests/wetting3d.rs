@@ -24,7 +24,7 @@ mod common;
 use common::each_late_sample;
 use meniscus_analysis::contact_angle::{ContactAngleParams, WallSurface};
 use meniscus_analysis::contact_angle_3d::contact_angle_3d;
-use sph::cases::{self, WallModel, WettingCase};
+use research::{WallModel, WettingCase};
 use sph::StressForm;
 
 const NX: usize = 30;
@@ -47,7 +47,7 @@ fn angle_3d_with(theta: f64, start: f64, t_end: f64, mirror: bool) -> f64 {
         side: 0.7,
         ..WettingCase::default()
     };
-    let (mut sim, zlo) = cases::wetting(NX, &case);
+    let (mut sim, zlo) = research::wetting(NX, &case);
     assert!(sim.particles.n_local() < 10_000);
     if mirror {
         let ff = sim.forcefield.as_mut().unwrap();
@@ -119,7 +119,7 @@ fn right_half_force_3d(nx: usize, theta_model: f64, theta_cap: f64) -> f64 {
         fluid_height: 0.6,
         ..WettingCase::default()
     };
-    let (mut sim, _) = cases::wetting(nx, &case);
+    let (mut sim, _) = research::wetting(nx, &case);
     sim.setup(&mut sph::NoHooks).unwrap();
     let p = &sim.particles;
     (0..p.n_local())
@@ -137,13 +137,13 @@ fn right_half_force_3d(nx: usize, theta_model: f64, theta_cap: f64) -> f64 {
 /// 1.136 of 2a cos θ at 60° / 120° for nx = 30, 0.961 / 1.053 for nx = 45; tension 0.93–0.96
 /// of 2θR at nx = 30, 0.963–0.978 at 45. Neither pushes the contact line outwards at 90°,
 /// where the measured droplets sit 1–3° low. Asserts only the signs and 20 %.
-/// `cargo test -p sph --test wetting3d -- --ignored --nocapture`
+/// `cargo test -p research --test wetting3d -- --ignored --nocapture`
 #[test]
 #[ignore = "diagnostic, 21k-67k particles"]
 fn force_balance_of_a_3d_cap_at_rest() {
     for nx in [30, 45] {
         for theta in [60.0f64, 90.0, 120.0] {
-            let (r, _) = cases::cap_of_hemisphere_volume(0.2, theta);
+            let (r, _) = research::cap_of_hemisphere_volume(0.2, theta);
             let t = theta.to_radians();
             let at_90 = right_half_force_3d(nx, 90.0, theta);
             let cl = right_half_force_3d(nx, theta, theta) - at_90;

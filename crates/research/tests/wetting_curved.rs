@@ -6,7 +6,7 @@
 //! cylinder at Young's angle (the wall's curvature does not enter the local balance at the
 //! contact line), measured by meniscus-analysis `contact_angle_curved` (circle fit to the
 //! droplet–gas interface farther than 2dx from the wall, intersected with the wall circle),
-//! averaged over the second half of the run. Case: `cases::cylinder::droplet_on_cylinder`,
+//! averaged over the second half of the run. Case: `research::cylinder::droplet_on_cylinder`,
 //! R_c = 0.2, the lecture's droplet area, starting at 90°, the wall on concentric rings
 //! (a smooth wall surface). A flat wall cut from the lattice at 26.57° is tested below
 //! (`prescribed_angle_on_a_tilted_lattice_wall`).
@@ -26,8 +26,8 @@ use common::each_late_sample;
 use meniscus_analysis::contact_angle_curved::{
     contact_angle_on_circle, CircularWall, CurvedParams,
 };
-use sph::cases::cylinder::{droplet_on_cylinder, CylinderCase, WallLattice};
-use sph::cases::WallModel;
+use research::cylinder::{droplet_on_cylinder, CylinderCase, WallLattice};
+use research::WallModel;
 use sph::*;
 
 /// Runs the droplet on the ring cylinder with input angle `theta` at `nx` to `t_end` and
@@ -75,14 +75,14 @@ fn prescribed_angle_on_a_cylinder() {
 }
 
 /// Runs the half-disc droplet on the flat wall cut from the lattice at atan(1/2) = 26.57°
-/// (`cases::cylinder::droplet_on_tilted_wall`, box 2 × 1) with input angle `theta` at `nx` to
+/// (`research::cylinder::droplet_on_tilted_wall`, box 2 × 1) with input angle `theta` at `nx` to
 /// `t_end`, with the wall normal and distance from the wall geometry (`geometric`) or from the
 /// nearest wall particles, the wall particles on the lattice sites of the slab or on rows
 /// parallel to it (`wall`), and returns the mean angle over the second half (10 samples),
 /// measured in the wall's frame from its volume surface.
 fn tilted_angle(nx: usize, theta: f64, t_end: f64, geometric: bool, wall: WallLattice) -> f64 {
     use meniscus_analysis::contact_angle::{contact_angle, ContactAngleParams, WallSurface};
-    use sph::cases::cylinder::{droplet_on_tilted_wall, TiltedCase};
+    use research::cylinder::{droplet_on_tilted_wall, TiltedCase};
     let case = TiltedCase {
         wall: WallModel::Angle { theta, gd: 1.0 },
         wall_lattice: wall,
