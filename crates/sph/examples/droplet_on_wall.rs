@@ -29,7 +29,7 @@ impl Hooks for Report {
         Err(format!("no field {}", f.0))
     }
     fn end_of_step(&mut self, sim: &Simulation) -> sph::Result<Control> {
-        if sim.step % self.every == 0 {
+        if sim.step.is_multiple_of(self.every) {
             println!("t = {:.3}: height {:.4}", sim.time, height(sim, self.base));
         }
         Ok(Control::Continue)
