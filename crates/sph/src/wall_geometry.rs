@@ -645,7 +645,7 @@ mod tests {
         }
     }
 
-    /// A cylinder of lattice sites (the staircase of `cases::cylinder`, R_c = 12 dx) and one
+    /// A cylinder of lattice sites (the staircase of `research::cylinder`, R_c = 12 dx) and one
     /// of particle rings: the normal against the radial direction and the distance against
     /// the exact one over the band (d < 2 dx). The rings' surface is the circle R_c; the
     /// lattice disc's is on average its equal-area circle (R_c − 0.058 dx here), but its
