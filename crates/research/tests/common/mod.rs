@@ -1,8 +1,17 @@
-//! Helpers shared by the validation tests: the largest speed, and sampling the second half
-//! of a run.
+//! Helpers shared by the validation tests: the wetting case of given pair tensions, the
+//! largest speed, and sampling the second half of a run.
 #![allow(dead_code)]
 
+use research::{WallModel, WettingCase};
 use sph::{NoHooks, Simulation};
+
+/// The lecture's wetting case with the pair tensions α_gd, α_gw, α_dw.
+pub fn tensions(gd: f64, gw: f64, dw: f64) -> WettingCase {
+    WettingCase {
+        wall: WallModel::Tensions { gd, gw, dw },
+        ..WettingCase::default()
+    }
+}
 
 /// Largest speed.
 pub fn max_speed(sim: &Simulation) -> f64 {
