@@ -1,6 +1,6 @@
 //! A 3-D case: a cube of one fluid in another relaxes to a sphere under surface tension.
 //!
-//!     cargo run --release -p sph --example cube_to_sphere [NX] [T_END]
+//!     cargo run --release -p sph --example cube_to_sphere3d [NX] [T_END]
 //!
 //! Shows a 3-D box and the typed coefficients (`Coeff::TaitWaterMultiphase { .. }` and so on,
 //! the same numbers `Coeff::from_numbers` takes in a script's order), and a run in pieces

@@ -1,6 +1,6 @@
 //! A case built in code step by step: a droplet spreading on a wall, observed while it runs.
 //!
-//!     cargo run --release -p sph --example droplet_on_wall [NX] [T_END]
+//!     cargo run --release -p sph --example sessile2d [NX] [T_END]
 //!
 //! The lecture's contact-angle case 1, in the order a script builds it: the box, the
 //! particles, a group for the wall, the pair styles and their coefficients, the fixes, the
