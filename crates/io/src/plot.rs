@@ -1,11 +1,14 @@
-//! Line plots of time series into an image (PNG or PPM through [`write_image`]): axes
-//! with "nice" ticks (1, 2, 5 x 10^k), numeric tick labels, light grid, axis labels, a
-//! title and a legend, drawn with the built-in bitmap font.
+//! Line plots of time series into an image (PNG or PPM through [`write_image`]), drawn by
+//! plotters: axes with "nice" ticks (1, 2, 5 x 10^k), numeric tick labels, light grid,
+//! axis labels, a title and a legend, in the bundled TrueType font.
 
 use crate::error::{IoError, Result};
 use crate::format::fmt_g_prec;
-use crate::image::font::{text_height, text_width};
+use crate::image::text::{rgb, sans};
 use crate::image::{write_image, Rgb, RgbImage};
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
 use std::path::Path;
 
 /// One line of a plot.
@@ -71,9 +74,8 @@ const CYCLE: [Rgb; 10] = [
     [23, 190, 207],
 ];
 
-const BLACK: Rgb = [0, 0, 0];
 const GRID: Rgb = [225, 225, 225];
-const WHITE: Rgb = [255, 255, 255];
+const LEGEND_BORDER: Rgb = [160, 160, 160];
 
 /// Tick positions covering `lo..=hi`, about `target` of them, at 1, 2 or 5 x 10^k.
 pub fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
@@ -126,6 +128,143 @@ fn tick_label(v: f64) -> String {
     fmt_g_prec(v, 6)
 }
 
+/// Text sizes, spacings and the room around the plot area, in pixels.
+struct Layout {
+    tick_font: f64,
+    desc_font: f64,
+    title_font: f64,
+    tick: i32,
+    pad: i32,
+    top: i32,
+    right: i32,
+    x_area: i32,
+    y_area: i32,
+}
+
+impl Layout {
+    /// The layout of `opts` with these ticks; an error when the labels leave no room.
+    fn new(opts: &PlotOptions, xticks: &[f64], yticks: &[f64]) -> Result<Layout> {
+        // 16 px tick labels on the default 800 x 600, never below a readable 10 px
+        let s = opts.width.min(opts.height) as f64 / 600.0;
+        let tick_font = (16.0 * s).max(10.0);
+        let (desc_font, title_font) = (1.2 * tick_font, 1.45 * tick_font);
+        let tick = (5.0 * s).round().max(3.0) as i32;
+        let pad = (8.0 * s).round().max(4.0) as i32;
+        let size = |text: &str, font: f64| -> Result<(i32, i32)> {
+            let (w, h) = sans(font).box_size(text).map_err(plot_error)?;
+            Ok((w as i32, h as i32))
+        };
+        let widest = |ticks: &[f64]| -> Result<(i32, i32)> {
+            ticks.iter().try_fold((0, 0), |acc, &t| {
+                let (w, h) = size(&tick_label(t), tick_font)?;
+                Ok((acc.0.max(w), acc.1.max(h)))
+            })
+        };
+        let desc_h = |text: &str| -> Result<i32> {
+            Ok(if text.is_empty() {
+                0
+            } else {
+                size(text, desc_font)?.1 + pad
+            })
+        };
+        let (ytick_w, ytick_h) = widest(yticks)?;
+        let (_, xtick_h) = widest(xticks)?;
+        let last_xtick_w = size(&tick_label(*xticks.last().unwrap_or(&0.0)), tick_font)?.0;
+        // as plotters' caption: the text and up to 5 px above and below it
+        let title_h = if opts.title.is_empty() {
+            0
+        } else {
+            let h = size(&opts.title, title_font)?.1;
+            h + 2 * (h / 2).min(5)
+        };
+        let l = Layout {
+            tick_font,
+            desc_font,
+            title_font,
+            tick,
+            pad,
+            // the top tick label reaches half its height above the frame
+            top: pad + ytick_h / 2,
+            right: pad + last_xtick_w / 2,
+            // plotters puts tick labels 2 tick lengths from the axis and the axis label
+            // at the area's outer edge
+            x_area: desc_h(&opts.xlabel)? + xtick_h + 2 * tick + pad,
+            y_area: desc_h(&opts.ylabel)? + ytick_w + 2 * tick + pad,
+        };
+        let plot_w = opts.width as i32 - l.pad - l.right - l.y_area;
+        let plot_h = opts.height as i32 - l.pad - l.top - title_h - l.x_area;
+        if plot_w < 20 || plot_h < 20 {
+            return Err(IoError::invalid("plot size", "too small for its labels"));
+        }
+        Ok(l)
+    }
+}
+
+/// A linear f64 axis whose ticks are ours ([`nice_ticks`]), labelled by [`tick_label`].
+struct TickedAxis {
+    linear: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl TickedAxis {
+    fn new((lo, hi): (f64, f64)) -> TickedAxis {
+        TickedAxis {
+            linear: (lo..hi).into(),
+            ticks: nice_ticks(lo, hi, 6),
+        }
+    }
+}
+
+impl Ranged for TickedAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.linear.map(value, limit)
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // the ticks carry the grid; no light lines between them
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.linear.range()
+    }
+}
+
+fn plot_error(e: impl std::fmt::Display) -> IoError {
+    IoError::invalid("plot", e.to_string())
+}
+
+/// The runs of consecutive points of `s` that are finite and inside the ranges (within
+/// `tol` of their ends); a point outside breaks the line.
+fn visible_runs(
+    s: &Series,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    tol: (f64, f64),
+) -> Vec<Vec<(f64, f64)>> {
+    let inside = |v: f64, r: (f64, f64), t: f64| v >= r.0 - t && v <= r.1 + t;
+    let mut runs = Vec::new();
+    let mut run = Vec::new();
+    for (&x, &y) in s.x.iter().zip(s.y) {
+        if x.is_finite() && y.is_finite() && inside(x, xr, tol.0) && inside(y, yr, tol.1) {
+            run.push((x, y));
+        } else if !run.is_empty() {
+            runs.push(std::mem::take(&mut run));
+        }
+    }
+    if !run.is_empty() {
+        runs.push(run);
+    }
+    runs
+}
+
 /// Draws the plot and returns the image.
 pub fn plot_lines(series: &[Series], opts: &PlotOptions) -> Result<RgbImage> {
     for s in series {
@@ -143,12 +282,6 @@ pub fn plot_lines(series: &[Series], opts: &PlotOptions) -> Result<RgbImage> {
             format!("{} x {} (at least 100 x 80)", opts.width, opts.height),
         ));
     }
-    let (w, h) = (opts.width as i64, opts.height as i64);
-    let mut img = RgbImage::new(opts.width, opts.height, WHITE);
-    let scale = ((opts.height.min(opts.width)) / 300).max(1);
-    let th = text_height(scale) as i64;
-    let pad = 4 * scale as i64;
-
     let xr = widen(
         opts.x_range
             .or_else(|| data_range(series.iter().flat_map(|s| s.x.iter())))
@@ -162,166 +295,97 @@ pub fn plot_lines(series: &[Series], opts: &PlotOptions) -> Result<RgbImage> {
             (r.0 - d, r.1 + d)
         }
     };
-    let xticks = nice_ticks(xr.0, xr.1, 6);
-    let yticks = nice_ticks(yr.0, yr.1, 6);
-    let ylabels: Vec<String> = yticks.iter().map(|&v| tick_label(v)).collect();
-    let ylab_w = ylabels
-        .iter()
-        .map(|s| text_width(s, scale))
-        .max()
-        .unwrap_or(0) as i64;
+    let (xaxis, yaxis) = (TickedAxis::new(xr), TickedAxis::new(yr));
+    let (xticks, yticks) = (xaxis.ticks.clone(), yaxis.ticks.clone());
+    let l = Layout::new(opts, &xticks, &yticks)?;
+    let tick_style = TextStyle::from(sans(l.tick_font)).color(&BLACK);
+    let desc_style = TextStyle::from(sans(l.desc_font)).color(&BLACK);
+    let title_style = TextStyle::from(sans(l.title_font)).color(&BLACK);
 
-    // plot area
-    let left = pad * 2
-        + ylab_w
-        + if opts.ylabel.is_empty() {
-            0
-        } else {
-            th + pad * 2
+    let (w, h) = (opts.width as u32, opts.height as u32);
+    let mut img = RgbImage::new(opts.width, opts.height, [255, 255, 255]);
+    {
+        let root = BitMapBackend::with_buffer(&mut img.data, (w, h)).into_drawing_area();
+        let mut builder = ChartBuilder::on(&root);
+        builder
+            .margin(l.pad)
+            .margin_top(l.top)
+            .margin_right(l.right)
+            .x_label_area_size(l.x_area)
+            .y_label_area_size(l.y_area);
+        if !opts.title.is_empty() {
+            builder.caption(&opts.title, title_style.clone());
         }
-        + pad;
-    let top = pad * 3
-        + if opts.title.is_empty() {
-            0
-        } else {
-            th + pad * 2
-        };
-    let bottom = h
-        - (pad * 3
-            + th
-            + if opts.xlabel.is_empty() {
-                0
-            } else {
-                th + pad * 2
-            });
-    let right =
-        w - pad * 4 - text_width(&tick_label(*xticks.last().unwrap_or(&0.0)), scale) as i64 / 2;
-    if right - left < 20 || bottom - top < 20 {
-        return Err(IoError::invalid("plot size", "too small for its labels"));
-    }
-    let sx = |x: f64| left as f64 + (x - xr.0) / (xr.1 - xr.0) * (right - left) as f64;
-    let sy = |y: f64| bottom as f64 - (y - yr.0) / (yr.1 - yr.0) * (bottom - top) as f64;
-
-    // grid, ticks, tick labels
-    let tick = 3 * scale as i64;
-    for &t in &xticks {
-        let px = sx(t).round() as i64;
-        img.fill_rect(px, top + 1, px, bottom - 1, GRID);
-        img.fill_rect(px, bottom, px, bottom + tick, BLACK);
-        let s = tick_label(t);
-        let tw = text_width(&s, scale) as i64;
-        img.draw_text(px - tw / 2, bottom + tick + pad, &s, BLACK, scale);
-    }
-    for (&t, s) in yticks.iter().zip(&ylabels) {
-        let py = sy(t).round() as i64;
-        img.fill_rect(left + 1, py, right - 1, py, GRID);
-        img.fill_rect(left - tick, py, left, py, BLACK);
-        let tw = text_width(s, scale) as i64;
-        img.draw_text(left - tick - pad - tw, py - th / 2, s, BLACK, scale);
-    }
-
-    // data, clipped to the plot area by skipping segments with an end outside it
-    let inside = |px: f64, py: f64| {
-        px >= left as f64 - 1.0
-            && px <= right as f64 + 1.0
-            && py >= top as f64 - 1.0
-            && py <= bottom as f64 + 1.0
-    };
-    let mut legend: Vec<(&str, Rgb)> = Vec::new();
-    for (k, s) in series.iter().enumerate() {
-        let c = s.color.unwrap_or(CYCLE[k % CYCLE.len()]);
-        if !s.label.is_empty() {
-            legend.push((s.label, c));
+        let mut chart = builder
+            .build_cartesian_2d(xaxis, yaxis)
+            .map_err(plot_error)?;
+        let fmt = |v: &f64| tick_label(*v);
+        let mut mesh = chart.configure_mesh();
+        mesh.bold_line_style(rgb(GRID))
+            .axis_style(BLACK)
+            .set_all_tick_mark_size(l.tick)
+            .x_labels(xticks.len())
+            .y_labels(yticks.len())
+            .x_label_formatter(&fmt)
+            .y_label_formatter(&fmt)
+            .label_style(tick_style.clone())
+            .axis_desc_style(desc_style.clone());
+        if !opts.xlabel.is_empty() {
+            mesh.x_desc(&opts.xlabel);
         }
-        let mut prev: Option<(f64, f64)> = None;
-        for (&x, &y) in s.x.iter().zip(s.y) {
-            if !(x.is_finite() && y.is_finite()) {
-                prev = None;
-                continue;
-            }
-            let p = (sx(x), sy(y));
-            if !inside(p.0, p.1) {
-                prev = None;
-                continue;
-            }
-            match prev {
-                Some(q) => img.draw_line(q.0, q.1, p.0, p.1, opts.line_width, c),
-                None => img.draw_line(p.0, p.1, p.0, p.1, opts.line_width, c),
-            }
-            prev = Some(p);
+        if !opts.ylabel.is_empty() {
+            mesh.y_desc(&opts.ylabel);
         }
-    }
+        mesh.draw().map_err(plot_error)?;
 
-    // frame over the data
-    img.stroke_rect(left, top, right, bottom, BLACK);
-
-    // labels and title
-    if !opts.title.is_empty() {
-        let tw = text_width(&opts.title, scale) as i64;
-        img.draw_text(
-            (left + right) / 2 - tw / 2,
-            pad * 2,
-            &opts.title,
-            BLACK,
-            scale,
+        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        // one pixel of slack, as a point on the frame is still inside
+        let tol = (
+            (xr.1 - xr.0) / pw.max(1) as f64,
+            (yr.1 - yr.0) / ph.max(1) as f64,
         );
-    }
-    if !opts.xlabel.is_empty() {
-        let tw = text_width(&opts.xlabel, scale) as i64;
-        img.draw_text(
-            (left + right) / 2 - tw / 2,
-            h - pad * 2 - th,
-            &opts.xlabel,
-            BLACK,
-            scale,
-        );
-    }
-    if !opts.ylabel.is_empty() {
-        let tw = text_width(&opts.ylabel, scale) as i64;
-        img.draw_text_up(
-            pad * 2,
-            (top + bottom) / 2 - tw / 2,
-            &opts.ylabel,
-            BLACK,
-            scale,
-        );
-    }
-
-    // legend: top right inside the plot area
-    if !legend.is_empty() {
-        let sample = 20 * scale as i64;
-        let row_h = th + pad * 2;
-        let lw = legend
-            .iter()
-            .map(|(l, _)| text_width(l, scale))
-            .max()
-            .unwrap_or(0) as i64;
-        let box_w = pad * 3 + sample + lw + pad * 2;
-        let box_h = row_h * legend.len() as i64 + pad;
-        let bx1 = right - pad * 2;
-        let bx0 = bx1 - box_w;
-        let by0 = top + pad * 2;
-        img.fill_rect(bx0, by0, bx1, by0 + box_h, WHITE);
-        img.stroke_rect(bx0, by0, bx1, by0 + box_h, [160, 160, 160]);
-        for (i, (label, c)) in legend.iter().enumerate() {
-            let y = by0 + pad + row_h * i as i64 + th / 2 + pad / 2;
-            let x0 = (bx0 + pad * 2) as f64;
-            img.draw_line(
-                x0,
-                y as f64,
-                x0 + sample as f64,
-                y as f64,
-                opts.line_width.max(2.0),
-                *c,
-            );
-            img.draw_text(
-                bx0 + pad * 3 + sample + pad,
-                y - th / 2,
-                label,
-                BLACK,
-                scale,
-            );
+        let stroke = opts.line_width.round().max(1.0) as u32;
+        let mut labelled = false;
+        for (k, s) in series.iter().enumerate() {
+            let c = rgb(s.color.unwrap_or(CYCLE[k % CYCLE.len()]));
+            let style = c.stroke_width(stroke);
+            let mut first = true;
+            for run in visible_runs(s, xr, yr, tol) {
+                // a lone point has no segment to draw: show it as a dot of the line's width
+                let anno = if run.len() == 1 {
+                    let dot = Circle::new(run[0], (stroke / 2).max(1), c.filled());
+                    chart.draw_series(std::iter::once(dot))
+                } else {
+                    chart.draw_series(LineSeries::new(run, style))
+                }
+                .map_err(plot_error)?;
+                if first && !s.label.is_empty() {
+                    anno.label(s.label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(stroke.max(2)))
+                    });
+                    labelled = true;
+                }
+                first = false;
+            }
         }
+        // frame over the data
+        chart
+            .plotting_area()
+            .draw(&Rectangle::new([(xr.0, yr.1), (xr.1, yr.0)], BLACK))
+            .map_err(plot_error)?;
+        if labelled {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .margin(l.pad)
+                .legend_area_size(20 + l.pad)
+                .background_style(WHITE)
+                .border_style(rgb(LEGEND_BORDER))
+                .label_font(tick_style.clone())
+                .draw()
+                .map_err(plot_error)?;
+        }
+        root.present().map_err(plot_error)?;
     }
     Ok(img)
 }
@@ -377,7 +441,7 @@ mod tests {
         )
         .unwrap();
         let has = |c: Rgb| img.data.chunks(3).any(|p| p == c);
-        assert!(has(CYCLE[0]) && has(CYCLE[1]) && has(BLACK));
+        assert!(has(CYCLE[0]) && has(CYCLE[1]) && has([0, 0, 0]));
         let bad = plot_lines(
             &[Series {
                 label: "a",

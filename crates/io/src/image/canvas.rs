@@ -1,8 +1,7 @@
-//! An RGB8 image buffer with the few drawing operations the renderers need: filled discs
-//! (scanline spans), rectangles, anti-aliased thick lines and bitmap text.
+//! An RGB8 image buffer with the few drawing operations the particle renderer needs:
+//! filled discs (scanline spans) and rectangles. Text goes through [`super::text`].
 
 use super::color::Rgb;
-use super::font::{glyph, CELL_W};
 
 /// An 8-bit RGB image, rows from top to bottom, 3 bytes per pixel.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -60,22 +59,6 @@ impl RgbImage {
         if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
             let i = (y as usize * self.width + x as usize) * 3;
             self.data[i..i + 3].copy_from_slice(&c);
-        }
-    }
-
-    /// Mixes `c` into (x, y) with weight `alpha` in 0..=1.
-    #[inline]
-    pub fn blend(&mut self, x: i64, y: i64, c: Rgb, alpha: f64) {
-        if alpha <= 0.0 {
-            return;
-        }
-        if x >= 0 && y >= 0 && (x as usize) < self.width && (y as usize) < self.height {
-            let i = (y as usize * self.width + x as usize) * 3;
-            let a = alpha.min(1.0);
-            for (dst, &src) in self.data[i..i + 3].iter_mut().zip(&c) {
-                let old = *dst as f64;
-                *dst = (old + (src as f64 - old) * a + 0.5) as u8;
-            }
         }
     }
 
@@ -158,75 +141,6 @@ impl RgbImage {
         self.fill_rect(x0, y0, x0, y1, c);
         self.fill_rect(x1, y0, x1, y1, c);
     }
-
-    /// An anti-aliased line of `width` pixels from (x0, y0) to (x1, y1) (pixel units,
-    /// round caps): each pixel near the segment is blended by its distance to it.
-    pub fn draw_line(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, width: f64, c: Rgb) {
-        if ![x0, y0, x1, y1, width].iter().all(|v| v.is_finite()) {
-            return;
-        }
-        let hw = 0.5 * width.max(0.5);
-        let pad = hw + 1.0;
-        let bx0 = (x0.min(x1) - pad).floor().max(0.0) as i64;
-        let by0 = (y0.min(y1) - pad).floor().max(0.0) as i64;
-        let bx1 = (x0.max(x1) + pad).ceil().min(self.width as f64 - 1.0) as i64;
-        let by1 = (y0.max(y1) + pad).ceil().min(self.height as f64 - 1.0) as i64;
-        let (dx, dy) = (x1 - x0, y1 - y0);
-        let len2 = dx * dx + dy * dy;
-        for py in by0..=by1 {
-            let qy = py as f64 + 0.5;
-            for px in bx0..=bx1 {
-                let qx = px as f64 + 0.5;
-                let t = if len2 > 0.0 {
-                    (((qx - x0) * dx + (qy - y0) * dy) / len2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let (ex, ey) = (qx - (x0 + t * dx), qy - (y0 + t * dy));
-                let d = (ex * ex + ey * ey).sqrt();
-                let cover = (hw + 0.5 - d).clamp(0.0, 1.0);
-                self.blend(px, py, c, cover);
-            }
-        }
-    }
-
-    /// Draws `text` with its top-left corner at (x, y), glyph pixels `scale` x `scale`.
-    pub fn draw_text(&mut self, x: i64, y: i64, text: &str, c: Rgb, scale: usize) {
-        let s = scale.max(1) as i64;
-        for (k, ch) in text.chars().enumerate() {
-            let gx = x + k as i64 * CELL_W as i64 * s;
-            for (row, bits) in glyph(ch).iter().enumerate() {
-                for col in 0..5 {
-                    if bits & (0b10000 >> col) != 0 {
-                        let px = gx + col * s;
-                        let py = y + row as i64 * s;
-                        self.fill_rect(px, py, px + s - 1, py + s - 1, c);
-                    }
-                }
-            }
-        }
-    }
-
-    /// Draws `text` turned 90 degrees counter-clockwise (reading upwards), with the
-    /// bounding box's top-left corner at (x, y).
-    pub fn draw_text_up(&mut self, x: i64, y: i64, text: &str, c: Rgb, scale: usize) {
-        let s = scale.max(1) as i64;
-        let n = text.chars().count() as i64;
-        let total = (n * CELL_W as i64 - 1) * s;
-        for (k, ch) in text.chars().enumerate() {
-            // glyph k starts at distance k*CELL_W*s from the bottom of the box
-            let base = y + total - k as i64 * CELL_W as i64 * s;
-            for (row, bits) in glyph(ch).iter().enumerate() {
-                for col in 0..5 {
-                    if bits & (0b10000 >> col) != 0 {
-                        let px = x + row as i64 * s;
-                        let py = base - (col + 1) * s;
-                        self.fill_rect(px, py, px + s - 1, py + s - 1, c);
-                    }
-                }
-            }
-        }
-    }
 }
 
 /// `floor(v)` as an integer, for |v| well inside the i64 range (callers clip first).
@@ -284,11 +198,15 @@ mod tests {
     }
 
     #[test]
-    fn text_and_lines_stay_inside() {
-        let mut img = RgbImage::new(30, 12, [255, 255, 255]);
-        img.draw_text(-3, -2, "Hi 0.5", [0, 0, 0], 2);
-        img.draw_text_up(0, 0, "x", [0, 0, 0], 1);
-        img.draw_line(-5.0, -5.0, 50.0, 50.0, 3.0, [255, 0, 0]);
-        assert!(img.data.contains(&0));
+    fn rectangles_are_clipped() {
+        let mut img = RgbImage::new(10, 6, [255, 255, 255]);
+        img.fill_rect(-3, -2, 2, 1, [0, 0, 0]);
+        img.stroke_rect(5, 2, 20, 20, [255, 0, 0]);
+        assert_eq!(img.pixel(0, 0), Some([0, 0, 0]));
+        assert_eq!(img.pixel(2, 1), Some([0, 0, 0]));
+        assert_eq!(img.pixel(3, 1), Some([255, 255, 255]));
+        assert_eq!(img.pixel(5, 4), Some([255, 0, 0])); // left edge
+        assert_eq!(img.pixel(9, 2), Some([255, 0, 0])); // top edge
+        assert_eq!(img.pixel(7, 4), Some([255, 255, 255])); // inside the outline
     }
 }

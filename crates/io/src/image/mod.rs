@@ -1,13 +1,13 @@
-//! Images: an RGB buffer, a particle renderer in the manner of LAMMPS `dump image`, a
-//! built-in bitmap font, colour maps, and PNG / binary PPM (P6) output.
+//! Images: an RGB buffer, a particle renderer in the manner of LAMMPS `dump image`, text
+//! in a bundled TrueType font, colour maps, and PNG / binary PPM (P6) output.
 //!
 //! Speed: each disc is filled span by span inside its own bounding rows, so the cost is
 //! the covered area plus one clear of the image per frame.
 
 mod canvas;
 mod color;
-pub mod font;
 mod render;
+pub(crate) mod text;
 
 pub use canvas::RgbImage;
 pub use color::{contrast_color, lammps_type_color, named_color, ColorMap, Rgb};

@@ -9,10 +9,11 @@
 
 use super::canvas::RgbImage;
 use super::color::{contrast_color, lammps_type_color, ColorMap, Rgb};
-use super::font::{text_height, text_width};
+use super::text::draw_text;
 use crate::error::{IoError, Result};
 use crate::format::fmt_g_prec;
 use crate::frame::FrameMeta;
+use plotters::style::text_anchor::{HPos, VPos};
 
 /// The view of `dump image`: direction, up vector, zoom and centre.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -339,7 +340,7 @@ impl Renderer {
             }
         }
         if let Some((lo, hi, label, map)) = bar {
-            draw_colorbar(img, lo, hi, label, map, opts.background);
+            draw_colorbar(img, lo, hi, label, map, opts.background)?;
         }
         Ok(img)
     }
@@ -389,9 +390,17 @@ fn finite_range(values: &[f64]) -> (f64, f64) {
 
 /// A vertical colour bar at the right edge, max at the top, with the field name above
 /// and the max/min values beside its ends.
-pub fn draw_colorbar(img: &mut RgbImage, lo: f64, hi: f64, label: &str, map: ColorMap, bg: Rgb) {
+pub fn draw_colorbar(
+    img: &mut RgbImage,
+    lo: f64,
+    hi: f64,
+    label: &str,
+    map: ColorMap,
+    bg: Rgb,
+) -> Result<()> {
     let (w, h) = (img.width as i64, img.height as i64);
-    let scale = ((h.min(w) as usize) / 350).max(1);
+    // 15 px text on LAMMPS's default 512 x 512, never below a readable 10 px
+    let size = (h.min(w) as f64 * 15.0 / 512.0).max(10.0);
     let fg = contrast_color(bg);
     let bar_w = (w / 40).max(8);
     let bar_h = (h / 2).max(16);
@@ -405,15 +414,15 @@ pub fn draw_colorbar(img: &mut RgbImage, lo: f64, hi: f64, label: &str, map: Col
         img.fill_rect(x0, y, x1, y, map.at(t));
     }
     img.stroke_rect(x0 - 1, y0 - 1, x1 + 1, y1 + 1, fg);
-    let gap = 3 * scale as i64;
-    let th = text_height(scale) as i64;
+    let gap = (0.3 * size).round() as i32;
+    let (x0, x1, y0, y1) = (x0 as i32, x1 as i32, y0 as i32, y1 as i32);
     for (value, yc) in [(hi, y0), (lo, y1)] {
         let s = fmt_g_prec(value, 4);
-        let tw = text_width(&s, scale) as i64;
-        img.draw_text(x0 - gap - tw, yc - th / 2, &s, fg, scale);
+        let at = (x0 - 1 - gap, yc);
+        draw_text(img, at, (HPos::Right, VPos::Center), &s, size, fg)?;
     }
-    let lw = text_width(label, scale) as i64;
-    img.draw_text((x1 - lw + 1).max(0), y0 - gap - th - 2, label, fg, scale);
+    let at = (x1 + 1, y0 - 1 - gap);
+    draw_text(img, at, (HPos::Right, VPos::Bottom), label, size, fg)
 }
 
 #[cfg(test)]
@@ -522,12 +531,25 @@ mod tests {
         // the bar's top is the max colour
         let bar_x = 200 - 4 - 3;
         assert_eq!(img.pixel(bar_x, 50), Some(ColorMap::Viridis.at(1.0)));
-        // labels are drawn in white on black somewhere left of the bar
-        let white = (0..200)
-            .flat_map(|y| (100..190).map(move |x| (x, y)))
-            .filter(|&(x, y)| img.pixel(x, y) == Some([255, 255, 255]))
-            .count();
-        assert!(white > 20);
+        // the labels are white-on-black text (grey where anti-aliased): the max "3" left of
+        // the bar's top end, the min "1" left of its bottom end, "rho" above it; the bar's
+        // outline (x = 187..196, y = 49..150) is left out of the count
+        let text = |xs: std::ops::Range<usize>, ys: std::ops::Range<usize>| {
+            ys.flat_map(|y| xs.clone().map(move |x| (x, y)))
+                .filter(|&(x, y)| {
+                    let [r, g, b] = img.pixel(x, y).unwrap();
+                    r > 100 && r == g && g == b
+                })
+                .count()
+        };
+        assert!(text(160..186, 40..60) > 6, "max label");
+        assert!(text(160..186, 140..160) > 6, "min label");
+        assert!(text(150..198, 20..48) > 20, "field name");
+        assert_eq!(
+            text(150..186, 70..130),
+            0,
+            "nothing beside the middle of the bar"
+        );
     }
 
     #[test]
