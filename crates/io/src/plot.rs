@@ -453,4 +453,50 @@ mod tests {
         );
         assert!(bad.is_err());
     }
+
+    #[test]
+    fn lone_points_gaps_and_small_sizes() {
+        let red: Rgb = [200, 0, 0];
+        let opts = PlotOptions {
+            width: 200,
+            height: 150,
+            ..Default::default()
+        };
+        let s = |label, x: &'static [f64], y: &'static [f64]| Series {
+            label,
+            x,
+            y,
+            color: Some(red),
+        };
+        let red_in = |img: RgbImage| img.data.chunks(3).any(|p| p == red);
+        // both points stand alone, a gap between them: each drawn as a dot
+        let lone = s("", &[0.0, 1.0, 2.0], &[1.0, f64::NAN, 2.0]);
+        assert!(red_in(plot_lines(&[lone], &opts).unwrap()));
+        let gaps = s(
+            "",
+            &[0.0, 1.0, 2.0, 3.0],
+            &[1.0, f64::NAN, 2.0, f64::INFINITY],
+        );
+        assert!(red_in(plot_lines(&[gaps], &opts).unwrap()));
+        // no data at all still gives axes
+        assert!(plot_lines(&[], &opts).is_ok());
+        assert!(plot_lines(&[s("", &[], &[])], &opts).is_ok());
+        // the smallest size works without labels, and long labels may not fit
+        let tiny = PlotOptions {
+            width: 100,
+            height: 80,
+            ..Default::default()
+        };
+        assert!(plot_lines(&[s("a", &[0.0, 1.0], &[0.0, 1.0])], &tiny).is_ok());
+        let crowded = PlotOptions {
+            title: "title".into(),
+            xlabel: "x".into(),
+            ylabel: "y".into(),
+            ..tiny
+        };
+        let Err(e) = plot_lines(&[s("a", &[0.0, 1.0], &[0.0, 1.0])], &crowded) else {
+            panic!("a plot area under 20 px accepted");
+        };
+        assert_eq!(e.to_string(), "invalid plot size: too small for its labels");
+    }
 }
