@@ -25,7 +25,8 @@
 //! Coordinates are used as given: a droplet that straddles a periodic boundary must be
 //! unwrapped by the caller.
 
-use crate::contact_angle::{droplet_above_wall, ContactAngleParams, FitPoints, MIN_FIT_POINTS};
+use crate::contact_angle::{droplet_above_wall, ContactAngleParams, FitPoints};
+use crate::fit::{fit_selected, normal_equations, refine, solve, RoundFit};
 use crate::{positive, same_len, AnalysisError, Result};
 use std::collections::HashMap;
 
@@ -71,7 +72,7 @@ pub struct Sphere {
 ///
 /// # Errors
 /// Unequal slice lengths; non-positive spacing or radius; no droplet particles; no wall
-/// particles on the wall side (detection); fewer than [`MIN_FIT_POINTS`] fit points; an
+/// particles on the wall side (detection); fewer than [`MIN_FIT_POINTS`](crate::contact_angle::MIN_FIT_POINTS) fit points; an
 /// empty first layer; a fitted sphere that does not reach the wall plane.
 pub fn contact_angle_3d<T: Copy + PartialEq>(
     x: &[f64],
@@ -83,7 +84,13 @@ pub fn contact_angle_3d<T: Copy + PartialEq>(
     let dx = positive("spacing", params.spacing)?;
     let found = interface_points_3d(x, y, z, types, params)?;
     let (s, wall) = (found.side, found.wall);
-    let sphere = fit_selected_sphere(&found.points, wall, params.min_height)?;
+    // first by each point's own height, then by that of its radial foot on the sphere
+    let sphere: Sphere = fit_selected(
+        &found.points,
+        |p| p[2] - wall > params.min_height,
+        |foot, _| foot[2] - wall > params.min_height,
+        "interface points above the minimum height",
+    )?;
     let h = sphere.center[2] - wall;
     if h.abs() >= sphere.radius {
         return Err(AnalysisError::Geometry(
@@ -204,47 +211,6 @@ pub fn interface_points_3d<T: Copy + PartialEq>(
     })
 }
 
-/// Fits a sphere to the points higher than `min_height` above `wall`, then again to those
-/// whose radial foot on the fitted sphere is that high, until the selection is stable (at
-/// most 10 rounds).
-fn fit_selected_sphere(points: &[[f64; 3]], wall: f64, min_height: f64) -> Result<Sphere> {
-    let mut keep: Vec<bool> = points.iter().map(|p| p[2] - wall > min_height).collect();
-    for round in 1.. {
-        let sel: Vec<[f64; 3]> = points
-            .iter()
-            .zip(&keep)
-            .filter(|(_, &k)| k)
-            .map(|(p, _)| *p)
-            .collect();
-        if sel.len() < MIN_FIT_POINTS {
-            return Err(AnalysisError::TooFewPoints {
-                what: "interface points above the minimum height",
-                found: sel.len(),
-                needed: MIN_FIT_POINTS,
-            });
-        }
-        let sphere = fit_sphere(&sel)?;
-        let c = sphere.center;
-        let next: Vec<bool> = points
-            .iter()
-            .map(|p| {
-                let d = (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>().sqrt();
-                let foot = if d > 0.0 {
-                    c[2] + sphere.radius * (p[2] - c[2]) / d
-                } else {
-                    p[2]
-                };
-                foot - wall > min_height
-            })
-            .collect();
-        if next == keep || round >= 10 {
-            return Ok(sphere);
-        }
-        keep = next;
-    }
-    unreachable!("the loop returns")
-}
-
 /// Least-squares sphere through points: the algebraic fit (`|p|² = 2 c·p + k`, linear in
 /// `c` and `k = R² − |c|²`) as the start, then Gauss–Newton with step halving on the geometric
 /// residuals `d_i − R` (Jacobian rows `(−(p_i − c)/d_i, −1)`). Coordinates are centred on
@@ -272,71 +238,35 @@ pub fn fit_sphere(points: &[[f64; 3]]) -> Result<Sphere> {
         .iter()
         .map(|p| [p[0] - mean[0], p[1] - mean[1], p[2] - mean[2]])
         .collect();
-    let mut m = [[0.0; 4]; 4];
-    let mut rhs = [0.0; 4];
-    for q in &u {
-        let row = [2.0 * q[0], 2.0 * q[1], 2.0 * q[2], 1.0];
-        let r2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
-        for r in 0..4 {
-            for c in 0..4 {
-                m[r][c] += row[r] * row[c];
-            }
-            rhs[r] += row[r] * r2;
-        }
-    }
+    let (m, rhs) = normal_equations(u.iter().map(|q| {
+        (
+            [2.0 * q[0], 2.0 * q[1], 2.0 * q[2], 1.0],
+            q[0] * q[0] + q[1] * q[1] + q[2] * q[2],
+        )
+    }));
     let [a, b, c, k] =
-        solve4(m, rhs).ok_or(AnalysisError::Geometry("points lie on a plane or a circle"))?;
+        solve(m, rhs).ok_or(AnalysisError::Geometry("points lie on a plane or a circle"))?;
     let r0 = k + a * a + b * b + c * c;
     if r0.is_nan() || r0 <= 0.0 {
         return Err(AnalysisError::Geometry("algebraic sphere fit failed"));
     }
-    let mut p = [a, b, c, r0.sqrt()];
     let dist = |q: &[f64; 3], p: &[f64; 4]| {
         ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt()
     };
-    let cost = |p: &[f64; 4]| u.iter().map(|q| (dist(q, p) - p[3]).powi(2)).sum::<f64>();
-    let mut f = cost(&p);
-    for _ in 0..200 {
-        let mut jtj = [[0.0; 4]; 4];
-        let mut jtr = [0.0; 4];
-        for q in &u {
-            let d = dist(q, &p);
-            if d == 0.0 {
-                continue;
-            }
-            let jr = [
+    let (p, f) = refine(
+        n,
+        [a, b, c, r0.sqrt()],
+        |i, p| dist(&u[i], p),
+        |i, p, d| {
+            let q = &u[i];
+            [
                 -(q[0] - p[0]) / d,
                 -(q[1] - p[1]) / d,
                 -(q[2] - p[2]) / d,
                 -1.0,
-            ];
-            let res = d - p[3];
-            for r in 0..4 {
-                for c in 0..4 {
-                    jtj[r][c] += jr[r] * jr[c];
-                }
-                jtr[r] -= jr[r] * res;
-            }
-        }
-        let Some(step) = solve4(jtj, jtr) else { break };
-        let mut lambda = 1.0;
-        let mut improved = false;
-        while lambda > 1e-6 {
-            let q: [f64; 4] = std::array::from_fn(|k| p[k] + lambda * step[k]);
-            let fq = cost(&q);
-            if fq <= f {
-                p = q;
-                f = fq;
-                improved = true;
-                break;
-            }
-            lambda *= 0.5;
-        }
-        let size: f64 = step.iter().map(|v| v.abs()).sum();
-        if !improved || lambda * size < 1e-13 * p[3].abs() {
-            break;
-        }
-    }
+            ]
+        },
+    );
     Ok(Sphere {
         center: [p[0] + mean[0], p[1] + mean[1], p[2] + mean[2]],
         radius: p[3].abs(),
@@ -345,38 +275,20 @@ pub fn fit_sphere(points: &[[f64; 3]]) -> Result<Sphere> {
     })
 }
 
-/// Solves a 4×4 linear system by Gaussian elimination with partial pivoting; `None` when
-/// singular.
-fn solve4(mut m: [[f64; 4]; 4], mut b: [f64; 4]) -> Option<[f64; 4]> {
-    let scale = m.iter().flatten().fold(0.0f64, |acc, v| acc.max(v.abs()));
-    if scale == 0.0 {
-        return None;
+impl RoundFit<3> for Sphere {
+    fn fit(points: &[[f64; 3]]) -> Result<Self> {
+        fit_sphere(points)
     }
-    for col in 0..4 {
-        let piv = (col..4).max_by(|&i, &j| m[i][col].abs().total_cmp(&m[j][col].abs()))?;
-        if m[piv][col].abs() <= 1e-14 * scale {
-            return None;
-        }
-        m.swap(col, piv);
-        b.swap(col, piv);
-        for r in col + 1..4 {
-            let f = m[r][col] / m[col][col];
-            let pivot_row = m[col];
-            for (mc, pc) in m[r][col..].iter_mut().zip(&pivot_row[col..]) {
-                *mc -= f * pc;
-            }
-            b[r] -= f * b[col];
+
+    fn foot(&self, p: &[f64; 3]) -> [f64; 3] {
+        let c = self.center;
+        let d = (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>().sqrt();
+        if d > 0.0 {
+            std::array::from_fn(|k| c[k] + self.radius * (p[k] - c[k]) / d)
+        } else {
+            *p
         }
     }
-    let mut out = [0.0; 4];
-    for r in (0..4).rev() {
-        let mut acc = b[r];
-        for c in r + 1..4 {
-            acc -= m[r][c] * out[c];
-        }
-        out[r] = acc / m[r][r];
-    }
-    Some(out)
 }
 
 #[cfg(test)]

@@ -25,6 +25,7 @@ pub mod capillary;
 pub mod contact_angle;
 pub mod contact_angle_3d;
 pub mod contact_angle_curved;
+mod fit;
 pub mod heat;
 pub mod poiseuille;
 pub mod riemann;

@@ -36,11 +36,11 @@ mod interface;
 #[cfg(test)]
 mod tests;
 
-pub(crate) use circle::fit_selected;
 pub use circle::{fit_circle, Circle};
 pub(crate) use interface::droplet_above_wall;
 pub use interface::{interface_points, InterfacePoints};
 
+use crate::fit::fit_selected;
 use crate::{positive, AnalysisError, Result};
 
 /// On which side of the droplet the wall is.
@@ -158,15 +158,12 @@ pub fn contact_angle<T: Copy + PartialEq>(
     let found = interface_points(x, y, types, params)?;
     let (s, wall_p, drops) = (found.side, found.wall, &found.droplet);
     let yp = |i: usize| s * y[i];
-    let fx: Vec<f64> = found.points.iter().map(|p| p[0]).collect();
-    let fy: Vec<f64> = found.points.iter().map(|p| p[1]).collect();
     // first selection by the height of each point, then by the height of its radial foot on
     // the current circle: a horizontal cut through the band of points around a slanted
     // interface would remove more of the band's outer side (biasing the fit inwards)
-    let circle = fit_selected(
-        &fx,
-        &fy,
-        |_, py| py - wall_p > params.min_height,
+    let circle: Circle = fit_selected(
+        &found.points,
+        |p| p[1] - wall_p > params.min_height,
         |foot, _| foot[1] - wall_p > params.min_height,
         "interface points above the minimum height",
     )?;

@@ -47,7 +47,8 @@ mod tests;
 
 pub use geometry::{angle_between_circles_deg, intersect};
 
-use crate::contact_angle::{fit_selected, Circle, FitPoints};
+use crate::contact_angle::{Circle, FitPoints};
+use crate::fit::fit_selected;
 use crate::{finite, positive, same_len, Result};
 use std::collections::HashMap;
 
@@ -185,10 +186,10 @@ pub fn interface_points<T: Copy + PartialEq>(
 fn fit_above_wall(fx: &[f64], fy: &[f64], wall: &CircularWall, min_height: f64) -> Result<Circle> {
     let [cx, cy] = wall.center;
     let dist = |px: f64, py: f64| (px - cx).hypot(py - cy) - wall.radius;
+    let points: Vec<[f64; 2]> = fx.iter().zip(fy).map(|(&px, &py)| [px, py]).collect();
     fit_selected(
-        fx,
-        fy,
-        |px, py| dist(px, py) > min_height,
+        &points,
+        |p| dist(p[0], p[1]) > min_height,
         // the foot decides; the point itself must also be clear of the wall (a droplet–gas
         // pair lying along the wall surface has its foot far away)
         |foot, p| dist(foot[0], foot[1]) > min_height && dist(p[0], p[1]) > 0.5 * min_height,
