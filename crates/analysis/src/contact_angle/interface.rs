@@ -99,51 +99,63 @@ pub fn interface_points<T: Copy + PartialEq>(
     let is_drop = |i: usize| types[i] == params.droplet_type;
     let is_wall = |i: usize| params.wall_type == Some(types[i]);
 
-    // gas particles in a cell grid of cell size `radius`
+    let points = gas_pair_points(
+        x,
+        yp,
+        drops.iter().copied(),
+        |i| !is_drop(i) && !is_wall(i),
+        radius,
+        params.points,
+    );
+    Ok(InterfacePoints {
+        points,
+        wall: wall_p,
+        droplet: drops,
+        side: s,
+    })
+}
+
+/// The fit points of the droplet particles `drops` at `(x[i], y(i))`: the midpoints of every
+/// pair with a gas particle (`is_gas`) closer than `radius`, or the centres of the droplet
+/// particles that have such a pair (`points`). The gas particles are binned in a cell grid of
+/// cell size `radius`, so only the 3×3 cells around a droplet particle are searched.
+pub(crate) fn gas_pair_points(
+    x: &[f64],
+    y: impl Fn(usize) -> f64,
+    drops: impl Iterator<Item = usize>,
+    is_gas: impl Fn(usize) -> bool,
+    radius: f64,
+    points: FitPoints,
+) -> Vec<[f64; 2]> {
     let cell = |px: f64, py: f64| ((px / radius).floor() as i64, (py / radius).floor() as i64);
     let mut grid: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
-    for i in (0..n).filter(|&i| !is_drop(i) && !is_wall(i)) {
-        grid.entry(cell(x[i], yp(i))).or_default().push(i);
+    for i in (0..x.len()).filter(|&i| is_gas(i)) {
+        grid.entry(cell(x[i], y(i))).or_default().push(i);
     }
     let r2 = radius * radius;
-    let mut fx = Vec::new();
-    let mut fy = Vec::new();
-    for &i in &drops {
-        let (cx, cy) = cell(x[i], yp(i));
-        let mut nearest: Option<(f64, usize)> = None;
+    let mut out = Vec::new();
+    for i in drops {
+        let (cx, cy) = cell(x[i], y(i));
+        let mut interface = false;
         for ox in -1..=1 {
             for oy in -1..=1 {
                 let Some(list) = grid.get(&(cx + ox, cy + oy)) else {
                     continue;
                 };
                 for &j in list {
-                    let d2 = (x[j] - x[i]).powi(2) + (yp(j) - yp(i)).powi(2);
-                    if d2 >= r2 {
+                    if (x[j] - x[i]).powi(2) + (y(j) - y(i)).powi(2) >= r2 {
                         continue;
                     }
-                    if nearest.is_none_or(|(b, _)| d2 < b) {
-                        nearest = Some((d2, j));
-                    }
-                    if params.points == FitPoints::Midpoints {
-                        fx.push(0.5 * (x[i] + x[j]));
-                        fy.push(0.5 * (yp(i) + yp(j)));
+                    interface = true;
+                    if points == FitPoints::Midpoints {
+                        out.push([0.5 * (x[i] + x[j]), 0.5 * (y(i) + y(j))]);
                     }
                 }
             }
         }
-        let other = match params.points {
-            FitPoints::Midpoints => None,
-            FitPoints::ParticleCentres => nearest.map(|_| (x[i], yp(i))),
-        };
-        if let Some((px, py)) = other {
-            fx.push(px);
-            fy.push(py);
+        if interface && points == FitPoints::ParticleCentres {
+            out.push([x[i], y(i)]);
         }
     }
-    Ok(InterfacePoints {
-        points: fx.into_iter().zip(fy).map(|(a, b)| [a, b]).collect(),
-        wall: wall_p,
-        droplet: drops,
-        side: s,
-    })
+    out
 }

@@ -37,7 +37,7 @@ mod interface;
 mod tests;
 
 pub use circle::{fit_circle, Circle};
-pub(crate) use interface::droplet_above_wall;
+pub(crate) use interface::{droplet_above_wall, gas_pair_points};
 pub use interface::{interface_points, InterfacePoints};
 
 use crate::fit::fit_selected;

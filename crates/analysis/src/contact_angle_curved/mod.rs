@@ -47,10 +47,9 @@ mod tests;
 
 pub use geometry::{angle_between_circles_deg, intersect};
 
-use crate::contact_angle::{Circle, FitPoints};
+use crate::contact_angle::{gas_pair_points, Circle, FitPoints};
 use crate::fit::fit_selected;
 use crate::{finite, positive, same_len, Result};
-use std::collections::HashMap;
 
 /// A circular wall (the cross-section of a cylinder): the wall is the inside of the circle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -146,38 +145,15 @@ pub fn interface_points<T: Copy + PartialEq>(
     let radius = positive("neighbour_radius", params.neighbour_radius)?;
     let is_drop = |i: usize| types[i] == params.droplet_type;
     let is_wall = |i: usize| params.wall_type == Some(types[i]);
-    let cell = |px: f64, py: f64| ((px / radius).floor() as i64, (py / radius).floor() as i64);
-    let mut grid: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
-    for i in (0..n).filter(|&i| !is_drop(i) && !is_wall(i)) {
-        grid.entry(cell(x[i], y[i])).or_default().push(i);
-    }
-    let r2 = radius * radius;
-    let (mut fx, mut fy) = (Vec::new(), Vec::new());
-    for i in (0..n).filter(|&i| is_drop(i)) {
-        let (cx, cy) = cell(x[i], y[i]);
-        let mut interface = false;
-        for ox in -1..=1 {
-            for oy in -1..=1 {
-                let Some(list) = grid.get(&(cx + ox, cy + oy)) else {
-                    continue;
-                };
-                for &j in list {
-                    if (x[j] - x[i]).powi(2) + (y[j] - y[i]).powi(2) >= r2 {
-                        continue;
-                    }
-                    interface = true;
-                    if params.points == FitPoints::Midpoints {
-                        fx.push(0.5 * (x[i] + x[j]));
-                        fy.push(0.5 * (y[i] + y[j]));
-                    }
-                }
-            }
-        }
-        if interface && params.points == FitPoints::ParticleCentres {
-            fx.push(x[i]);
-            fy.push(y[i]);
-        }
-    }
+    let points = gas_pair_points(
+        x,
+        |i| y[i],
+        (0..n).filter(|&i| is_drop(i)),
+        |i| !is_drop(i) && !is_wall(i),
+        radius,
+        params.points,
+    );
+    let (fx, fy) = points.into_iter().map(|p| (p[0], p[1])).unzip();
     Ok((fx, fy))
 }
 
