@@ -1,8 +1,8 @@
 //! The reference's multiphase stack of pair styles, installed on any simulation.
 
-use sph::{Coeff, ForceField, StyleEntry};
 use sph::physics::StyleKind;
 use sph::Simulation;
+use sph::{Coeff, ForceField, StyleEntry};
 
 /// Per-type parameters of the multiphase stack.
 #[derive(Clone, Copy, Debug, PartialEq)]

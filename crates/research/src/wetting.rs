@@ -5,9 +5,9 @@
 use crate::sizing::cap_of_half_ball;
 use crate::stack::{multiphase_stack_with, Phase};
 use sph::fixes::{Fix, NamedFix, Value};
-use sph::Coeff;
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::physics::StyleKind;
+use sph::Coeff;
 use sph::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
 
 /// The lecture's contact-angle case (reference example contact_angle): box (1 + 6dx)² with

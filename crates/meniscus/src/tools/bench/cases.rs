@@ -4,10 +4,10 @@
 //! validation cases of those names, so that the figures of both compare.
 
 use sph::fixes::{Fix, NamedFix, Value};
-use sph::{Coeff, ForceField, StyleEntry};
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::physics::StyleKind;
 use sph::{timestep, Boundary, DVec3, Domain, ParticleInit, Simulation};
+use sph::{Coeff, ForceField, StyleEntry};
 
 /// The lecture's contact-angle case 2 at `nx` sites per unit length: box (1 + 6dx)², square
 /// lattice offset by half a spacing, three wall rows (type 3) at the bottom and the top held
