@@ -270,15 +270,14 @@ fn phasechange_clamp_can_drive_heat_from_cold_to_hot() {
     }
 }
 
-/// A clamp on a like pair (`pair_coeff 2 2 k h 1.5 NULL`, accepted by `set_coeff`): law
-/// Σ m de = 0 for two type-2 particles at T = 1 and 1.2 below T_c = 1.5, to 1e−15 of the
-/// magnitudes — or the line is rejected. The engine evaluates the pair from both sides with
-/// `conduction_multiphase(i, j)` and `(j, i)`, and the clamp tests i first, then j: from the
+/// A clamp on a like pair (`pair_coeff 2 2 k h 1.5 NULL`): law Σ m de = 0 for two type-2
+/// particles at T = 1 and 1.2 below T_c = 1.5, to 1e−15 of the magnitudes, or the line is
+/// rejected (what the engine does). The pair is evaluated from both sides, `(i, j)` and
+/// `(j, i)`, and the clamp tests i first, then j: from the
 /// colder side both temperatures become T_c (δ = 0), from the hotter side only the colder one
 /// does (δ ≠ 0), so one particle gains energy that the other does not lose. (The reference
 /// evaluates the pair once, so it conserves, but its result depends on the neighbour order.)
 #[test]
-#[ignore = "engine bug: a clamp on a like pair (pair_coeff 2 2 k h Tc NULL) is applied in opposite orders from the two sides of the pair, so Σ m e is not conserved; set_coeff should reject it or the two sides should agree"]
 fn phasechange_clamp_on_a_like_pair_conserves_or_is_rejected() {
     let dim = 3;
     let mk = |x: f64, t: f64| Part {
