@@ -265,15 +265,14 @@ fn force_on(
         }
         if e.surface_h > r {
             let fk = quintic_f(e.surface_h);
-            let (st_i, st_j) = (s.stress[i], s.stress[j]);
-            let (on_i, on_j) = (st_i.is_nonzero(), st_j.is_nonzero());
+            // a zero stress adds zero: no need to test each pair for it
             fi += surfacetension::pair_force(
                 vol_i * vol_i,
-                &st_i,
-                on_i,
+                &s.stress[i],
+                true,
                 vol_j * vol_j,
-                &st_j,
-                on_j,
+                &s.stress[j],
+                true,
                 fk,
                 d,
             );

@@ -331,13 +331,7 @@ impl Coeff {
                 v.len()
             )));
         }
-        let args: Vec<Arg> = v
-            .iter()
-            .map(|&x| Arg {
-                text: "",
-                number: Some(x),
-            })
-            .collect();
+        let args = number_args(v);
         let c = (st.parse)(&args, 0, 0).map_err(into_error)?;
         Ok(match c {
             Coeff::HeatConductionMultiphase { k, h, .. } => {
@@ -448,14 +442,18 @@ pub(crate) fn validate(kind: StyleKind, c: &Coeff) -> Result<()> {
             st.name
         )));
     }
-    let args: Vec<Arg> = v
-        .iter()
+    let args = number_args(&v);
+    (st.parse)(&args, 0, 0).map(|_| ()).map_err(into_error)
+}
+
+/// Coefficients given as numbers (built in code), as the words a parser reads.
+fn number_args(v: &[f64]) -> Vec<Arg<'static>> {
+    v.iter()
         .map(|&x| Arg {
             text: "",
             number: Some(x),
         })
-        .collect();
-    (st.parse)(&args, 0, 0).map(|_| ()).map_err(into_error)
+        .collect()
 }
 
 /// The engine's error for a rejected coefficient.
