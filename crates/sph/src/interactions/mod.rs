@@ -6,9 +6,11 @@
 mod walls;
 
 use crate::error::{Result, SphError};
+use crate::kernel::Kernel;
 use crate::physics::rhosum::DensitySum;
 use crate::physics::wetting::StressForm;
-use crate::physics::{self, lj, Clamp, Coeff, StyleKind};
+pub use crate::physics::TaitType;
+use crate::physics::{self, Coeff, ForceTerm, StyleKind};
 
 /// Everything the passes need to know about one pair of types (symmetric in I, J).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -27,33 +29,6 @@ pub struct PairEntry {
     /// in the `sph/taitwater/multiphase` term ([`StressForm::mirror_wall_pressure`]): 0 none,
     /// 1 the second type (J), 2 the first (I).
     pub mirror: u8,
-    /// `sph/taitwater`: α, h.
-    pub tait: Option<(f64, f64)>,
-    /// `sph/taitwater/morris`: μ, h.
-    pub morris: Option<(f64, f64)>,
-    /// `sph/taitwater/multiphase`: η, h.
-    pub multiphase: Option<(f64, f64)>,
-    /// `sph/idealgas`: α, h.
-    pub ideal: Option<(f64, f64)>,
-    /// `sph/lj`: α, h.
-    pub lj: Option<(f64, f64)>,
-    /// `sph/heatconduction`: D, h.
-    pub heat: Option<(f64, f64)>,
-    /// `sph/heatconduction/multiphase|phasechange`: k, h, clamp.
-    pub heat_mp: Option<(f64, f64, Option<Clamp>)>,
-}
-
-/// Per-type EOS parameters of a Tait style.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TaitType {
-    /// Reference density.
-    pub rho0: f64,
-    /// Sound speed.
-    pub c0: f64,
-    /// Exponent γ (7 for `sph/taitwater`).
-    pub gamma: f64,
-    /// Dimensionless background pressure.
-    pub pb: f64,
 }
 
 /// A style listed on the `pair_style` line.
@@ -65,6 +40,30 @@ pub struct StyleEntry {
     pub every: u64,
 }
 
+/// A style of the `pair_style` line with a force term ([`physics::ForceTerm`]).
+#[derive(Clone, Debug)]
+pub(crate) struct ForceStyle {
+    pub(crate) kind: StyleKind,
+    pub(crate) term: ForceTerm,
+    pub(crate) kernel: Kernel,
+    /// Per type: the coefficients of the last `pair_coeff` line naming it as I (the
+    /// per-type parameters ρ₀, c₀, γ, p_b of the reference belong to type I).
+    pub(crate) type_coeff: Vec<Option<Coeff>>,
+    /// Per type: the equation of state those coefficients give (Tait styles).
+    pub(crate) eos: Vec<Option<TaitType>>,
+}
+
+/// One force term of a type pair.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PairForce {
+    /// Index into `ForceField::force_styles`.
+    pub(crate) term: usize,
+    /// Cutoff.
+    pub(crate) h: f64,
+    /// The pair's coefficients.
+    pub(crate) coeff: Coeff,
+}
+
 /// The compiled interactions of a simulation.
 #[derive(Clone, Debug)]
 pub struct ForceField {
@@ -74,10 +73,14 @@ pub struct ForceField {
     pub(crate) table: Vec<PairEntry>,
     /// Which (I, J) pairs each style got coefficients for: `set[s][I*(n+1)+J]`.
     set: Vec<Vec<bool>>,
-    pub(crate) tait_types: Vec<Option<TaitType>>,
-    pub(crate) morris_types: Vec<Option<TaitType>>,
-    pub(crate) mp_types: Vec<Option<TaitType>>,
-    pub(crate) lj_lrc: Vec<f64>,
+    /// The styles of the `pair_style` line that have a force term, in its order.
+    pub(crate) force_styles: Vec<ForceStyle>,
+    /// Per type pair `I*(n+1)+J`: the force terms of the pair, in the order of
+    /// `force_styles`.
+    pub(crate) pair_forces: Vec<Vec<PairForce>>,
+    /// Per type: no equation of state (what [`ForceField::eos_of`] gives for a style that
+    /// is not on the line).
+    no_eos: Vec<Option<TaitType>>,
     /// How the surface stress is built (physics::wetting).
     stress_form: StressForm,
     /// `sph/contactangle` lines: (phase d, wall w, θ in degrees, phase g).
@@ -128,10 +131,21 @@ impl ForceField {
             styles: styles.to_vec(),
             table: vec![PairEntry::default(); nt1 * nt1],
             set: vec![vec![false; nt1 * nt1]; styles.len()],
-            tait_types: vec![None; nt1],
-            morris_types: vec![None; nt1],
-            mp_types: vec![None; nt1],
-            lj_lrc: vec![0.0; nt1],
+            force_styles: styles
+                .iter()
+                .filter_map(|s| {
+                    let st = s.kind.style();
+                    Some(ForceStyle {
+                        kind: s.kind,
+                        term: st.force?,
+                        kernel: st.kernel?,
+                        type_coeff: vec![None; nt1],
+                        eos: vec![None; nt1],
+                    })
+                })
+                .collect(),
+            pair_forces: vec![Vec::new(); nt1 * nt1],
+            no_eos: vec![None; nt1],
             stress_form: if has(StyleKind::SurfaceTensionReference) {
                 StressForm::REFERENCE
             } else {
@@ -189,14 +203,31 @@ impl ForceField {
                     style.name()
                 ))
             })?;
-        physics::validate(style, &c)?;
+        physics::validate(style, &c, i, j)?;
         if let Coeff::ContactAngle { theta, against } = c {
             return self.set_contact_angle(s, i, j, theta, against);
+        }
+        if let Coeff::HeatConductionMultiphase {
+            clamp: Some(cl), ..
+        } = c
+        {
+            if i == j {
+                return Err(SphError::Setup(format!(
+                    "sph/heatconduction/phasechange: a clamp needs two different types (got {i} {j})"
+                )));
+            }
+            if cl.kind != i && cl.kind != j {
+                return Err(SphError::Setup(format!(
+                    "clamped type {} is neither {} nor {}",
+                    cl.kind, i, j
+                )));
+            }
         }
         let nt1 = self.ntypes + 1;
         let (a, b) = (i as usize, j as usize);
         let mut e = self.table[a * nt1 + b];
         let h = c.h();
+        // the styles with a pass of their own
         match c {
             Coeff::RhoSum { h } | Coeff::RhoSumMultiphase { h } => e.rho_h = h,
             Coeff::ColorGradient { h, alpha } => e.colour = Some((h, alpha)),
@@ -204,66 +235,21 @@ impl ForceField {
                 e.surface_h = h;
                 e.surface_coeff_h = h;
             }
-            Coeff::ContactAngle { .. } => unreachable!("handled above"),
-            Coeff::TaitWater { rho0, c0, alpha, h } => {
-                e.tait = Some((alpha, h));
-                self.tait_types[a] = Some(TaitType {
-                    rho0,
-                    c0,
-                    gamma: 7.0,
-                    pb: 1.0,
+            _ => {}
+        }
+        if let Some(t) = self.force_styles.iter().position(|f| f.kind == style) {
+            let fs = &mut self.force_styles[t];
+            fs.type_coeff[a] = Some(c);
+            fs.eos[a] = style.style().eos.and_then(|eos| eos(&c));
+            for k in [a * nt1 + b, b * nt1 + a] {
+                let list = &mut self.pair_forces[k];
+                list.retain(|p| p.term != t);
+                list.push(PairForce {
+                    term: t,
+                    h,
+                    coeff: c,
                 });
-            }
-            Coeff::TaitWaterMorris { rho0, c0, mu, h } => {
-                e.morris = Some((mu, h));
-                self.morris_types[a] = Some(TaitType {
-                    rho0,
-                    c0,
-                    gamma: 7.0,
-                    pb: 1.0,
-                });
-            }
-            Coeff::TaitWaterMultiphase {
-                rho0,
-                c0,
-                eta,
-                gamma,
-                h,
-                pb,
-            } => {
-                e.multiphase = Some((eta, h));
-                self.mp_types[a] = Some(TaitType {
-                    rho0,
-                    c0,
-                    gamma,
-                    pb,
-                });
-            }
-            Coeff::IdealGas { alpha, h } => {
-                e.ideal = Some((alpha, h));
-            }
-            Coeff::Lj { alpha, h } => {
-                e.lj = Some((alpha, h));
-                self.lj_lrc[a] = lj::lrc(h);
-            }
-            Coeff::HeatConduction { d, h } => {
-                e.heat = Some((d, h));
-            }
-            Coeff::HeatConductionMultiphase { k, h, clamp } => {
-                if let Some(cl) = clamp {
-                    if i == j {
-                        return Err(SphError::Setup(format!(
-                            "sph/heatconduction/phasechange: a clamp needs two different types (got {i} {j})"
-                        )));
-                    }
-                    if cl.kind != i && cl.kind != j {
-                        return Err(SphError::Setup(format!(
-                            "clamped type {} is neither {} nor {}",
-                            cl.kind, i, j
-                        )));
-                    }
-                }
-                e.heat_mp = Some((k, h, clamp));
+                list.sort_by_key(|p| p.term);
             }
         }
         e.cut2 = e.cut2.max(h * h);
@@ -301,16 +287,34 @@ impl ForceField {
 
     /// Per-type Tait parameters of `sph/taitwater/multiphase`.
     pub fn multiphase_types(&self) -> &[Option<TaitType>] {
-        &self.mp_types
+        self.eos_of(StyleKind::TaitWaterMultiphase)
     }
 
-    /// The equation of state of type `kind`, whichever Tait style set it
-    /// (`sph/taitwater/multiphase`, `sph/taitwater`, `sph/taitwater/morris`).
+    /// Per type: the equation of state `style` gives it (all `None` for a style that is not
+    /// a Tait style or not on the line).
+    pub fn eos_of(&self, style: StyleKind) -> &[Option<TaitType>] {
+        self.force_styles
+            .iter()
+            .find(|f| f.kind == style)
+            .map_or(&self.no_eos, |f| &f.eos)
+    }
+
+    /// The equation of state of type `kind`, from the first Tait style of the `pair_style`
+    /// line that gives it one.
     pub fn tait_type(&self, kind: u32) -> Option<TaitType> {
         let k = kind as usize;
-        [&self.mp_types, &self.tait_types, &self.morris_types]
+        self.force_styles
             .iter()
-            .find_map(|t| t.get(k).copied().flatten())
+            .find_map(|f| f.eos.get(k).copied().flatten())
+    }
+
+    /// The coefficients of `style` for the type pair (I, J), when it has a force term.
+    pub(crate) fn force_coeff(&self, style: StyleKind, i: u32, j: u32) -> Option<Coeff> {
+        let t = self.force_styles.iter().position(|f| f.kind == style)?;
+        self.pair_forces[i as usize * (self.ntypes + 1) + j as usize]
+            .iter()
+            .find(|p| p.term == t)
+            .map(|p| p.coeff)
     }
 
     /// Whether the force field has a colour-gradient style.

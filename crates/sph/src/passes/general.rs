@@ -12,15 +12,13 @@
 //! The reference runs its multiphase density and colour sums with ghost values one step old
 //! (reference-physics.md §7); here ghosts are refreshed after each pass.
 
-use crate::interactions::{ForceField, TaitType};
+use crate::interactions::ForceField;
 use crate::kernel::{Kernel, KernelFn};
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
-use crate::physics::meso::{self, Viscosity};
 use crate::physics::surfacetension::{self, Sym3};
 use crate::physics::{
-    colorgradient, heatconduction, heatconduction_multiphase, idealgas, lj,
-    surfacetension_reference, taitwater, taitwater_multiphase, StyleKind,
+    colorgradient, surfacetension_reference, PairState, ParticleState, StyleKind,
 };
 use glam::DVec3;
 use rayon::prelude::*;
@@ -28,14 +26,10 @@ use rayon::prelude::*;
 /// Per-particle quantities computed before the force pass (reused between steps).
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
-    tait: Vec<[f64; 2]>,
-    morris: Vec<[f64; 2]>,
-    mp: Vec<f64>,
-    ideal: Vec<[f64; 2]>,
-    lj: Vec<[f64; 2]>,
+    /// Per force style of the line (`ForceField::force_styles`): each particle's state.
+    states: Vec<Vec<[f64; 2]>>,
+    /// The surface stress of every particle.
     pub(crate) stress: Vec<Sym3>,
-    /// The rigid-wall state of the corrected stress ([`super::surface_stress`]).
-    pub(crate) wall: super::surface_stress::WallScratch,
 }
 
 /// Particles per rayon work item in the passes.
@@ -121,43 +115,21 @@ pub fn colour_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList) {
         });
 }
 
-/// Per-particle pressures, sound speeds and surface stresses of owned and ghost particles,
-/// from their current ρ, e and c.
+/// Per-particle states of the force styles and surface stresses of owned and ghost
+/// particles, from their current ρ, e and c.
 pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
     let n = p.n_total();
-    let has = |k| ff.has_style(k);
-    let kinds = &p.kind;
-    let fill2 = |out: &mut Vec<[f64; 2]>, f: &(dyn Fn(usize) -> [f64; 2] + Sync)| {
+    s.states.resize(ff.force_styles.len(), Vec::new());
+    for (fs, out) in ff.force_styles.iter().zip(&mut s.states) {
         out.resize(n, [0.0; 2]);
-        out.par_iter_mut().enumerate().for_each(|(i, o)| *o = f(i));
-    };
-    let tait_state = |types: &[Option<TaitType>], i: usize| match types[kinds[i] as usize] {
-        Some(t) => taitwater::state(p.rho[i], t.rho0, t.c0),
-        None => [0.0, 0.0],
-    };
-    if has(StyleKind::TaitWater) {
-        fill2(&mut s.tait, &|i| tait_state(&ff.tait_types, i));
-    }
-    if has(StyleKind::TaitWaterMorris) {
-        fill2(&mut s.morris, &|i| tait_state(&ff.morris_types, i));
-    }
-    if has(StyleKind::IdealGas) {
-        fill2(&mut s.ideal, &|i| {
-            idealgas::state(p.rho[i], p.e[i], p.mass[i])
-        });
-    }
-    if has(StyleKind::Lj) {
-        fill2(&mut s.lj, &|i| {
-            lj::state(p.rho[i], p.e[i] / p.cv[i], ff.lj_lrc[kinds[i] as usize])
-        });
-    }
-    if has(StyleKind::TaitWaterMultiphase) {
-        s.mp.resize(n, 0.0);
-        s.mp.par_iter_mut().enumerate().for_each(|(i, o)| {
-            *o = match ff.mp_types[kinds[i] as usize] {
-                Some(t) => taitwater_multiphase::pressure(p.rho[i], t.rho0, t.c0, t.gamma, t.pb),
-                None => 0.0,
-            }
+        out.par_iter_mut().enumerate().for_each(|(i, o)| {
+            let q = ParticleState {
+                rho: p.rho[i],
+                e: p.e[i],
+                cv: p.cv[i],
+                mass: p.mass[i],
+            };
+            *o = (fs.term.state)(fs.type_coeff[p.kind[i] as usize].as_ref(), &q);
         });
     }
     if ff.has_surface() {
@@ -174,7 +146,11 @@ pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
 /// de of owned particles; constraints come after).
 pub fn force_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList, s: &Scratch) {
     let n = p.n_local();
-    let lucy = Kernel::Lucy.in_dim(ff.dim);
+    let kernels: Vec<KernelFn> = ff
+        .force_styles
+        .iter()
+        .map(|f| f.kernel.in_dim(ff.dim))
+        .collect();
     let quintic = Kernel::Quintic.in_dim(ff.dim);
     let ctx = PassInputs {
         x: &p.x,
@@ -193,7 +169,7 @@ pub fn force_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList, s: &Scr
         .for_each(|(c, ((fc, drc), dec))| {
             for k in 0..fc.len() {
                 let i = c * CHUNK + k;
-                let (fi, dri, dei) = force_on(ff, i, &ctx, nl, s, &lucy, &quintic);
+                let (fi, dri, dei) = force_on(ff, i, &ctx, nl, s, &kernels, &quintic);
                 fc[k] = fi;
                 drc[k] = dri;
                 dec[k] = dei;
@@ -201,8 +177,9 @@ pub fn force_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList, s: &Scr
         });
 }
 
-/// The sum over neighbours of particle `i` (one row of pass 3): every term of every style,
-/// each through its style's pair function.
+/// The sum over neighbours of particle `i` (one row of pass 3): the force term of every
+/// force style of the pair, each through its style's pair function, then the surface
+/// stress.
 #[inline]
 fn force_on(
     ff: &ForceField,
@@ -210,12 +187,13 @@ fn force_on(
     p: &PassInputs,
     nl: &NeighborList,
     s: &Scratch,
-    lucy: &KernelFn,
+    kernels: &[KernelFn],
     quintic: &KernelFn,
 ) -> (DVec3, f64, f64) {
     let nt1 = ff.ntypes + 1;
     let ti = p.kind[i];
-    let row = &ff.table[ti as usize * nt1..(ti as usize + 1) * nt1];
+    let row = ti as usize * nt1..(ti as usize + 1) * nt1;
+    let (entries, terms) = (&ff.table[row.clone()], &ff.pair_forces[row]);
     let (xi, vi, rho_i, m_i) = (p.x[i], p.vest[i], p.rho[i], p.mass[i]);
     let vol_i = m_i / rho_i;
     let mut fi = DVec3::ZERO;
@@ -224,47 +202,54 @@ fn force_on(
     for &j in nl.of(i) {
         let j = j as usize;
         let tj = p.kind[j];
-        let e = &row[tj as usize];
+        let e = &entries[tj as usize];
         let d = xi - p.x[j];
         let r2 = d.length_squared();
         if r2 >= e.cut2 {
             continue;
         }
         let r = r2.sqrt();
-        let v = vi - p.vest[j];
-        let (rho_j, m_j) = (p.rho[j], p.mass[j]);
-        let vol_j = m_j / rho_j;
-        // quintic F shared by the multiphase terms when their cutoffs agree
-        let mut qh = -1.0;
-        let mut qf = 0.0;
-        let mut quintic_f = |h: f64| {
-            if h != qh {
-                qh = h;
-                qf = quintic.f(r, h);
-            }
-            qf
+        let mut q = PairState {
+            d,
+            v: vi - p.vest[j],
+            r2,
+            f: 0.0,
+            m: [m_i, p.mass[j]],
+            rho: [rho_i, p.rho[j]],
+            e: [p.e[i], p.e[j]],
+            cv: [p.cv[i], p.cv[j]],
+            kind: [ti, tj],
+            state: [[0.0; 2]; 2],
+            mirror: e.mirror,
         };
-        if let Some((eta, h)) = e.multiphase {
-            if r < h {
-                // wetting: a mirroring wall pushes with the fluid particle's pressure
-                let p_tilde = match e.mirror {
-                    1 => s.mp[i],
-                    2 => s.mp[j],
-                    _ => taitwater_multiphase::pair_pressure(rho_i, rho_j, s.mp[i], s.mp[j]),
-                };
-                let fk = quintic_f(h);
-                fi += taitwater_multiphase::pair_force(
-                    vol_i * vol_i + vol_j * vol_j,
-                    p_tilde,
-                    eta,
-                    fk,
-                    d,
-                    v,
-                );
+        // F of the last kernel and cutoff, shared by terms that agree on both
+        let mut last: Option<(Kernel, f64, f64)> = None;
+        for t in &terms[tj as usize] {
+            if r >= t.h {
+                continue;
             }
+            let kind = ff.force_styles[t.term].kernel;
+            q.f = match last {
+                Some((k, h, f)) if k == kind && h == t.h => f,
+                _ => {
+                    let f = kernels[t.term].f(r, t.h);
+                    last = Some((kind, t.h, f));
+                    f
+                }
+            };
+            let st = &s.states[t.term];
+            q.state = [st[i], st[j]];
+            let out = (ff.force_styles[t.term].term.pair)(&t.coeff, &q);
+            fi += out.f;
+            drho += out.drho;
+            de += out.de;
         }
         if e.surface_h > r {
-            let fk = quintic_f(e.surface_h);
+            let fk = match last {
+                Some((Kernel::Quintic, h, f)) if h == e.surface_h => f,
+                _ => quintic.f(r, e.surface_h),
+            };
+            let vol_j = p.mass[j] / p.rho[j];
             // a zero stress adds zero: no need to test each pair for it
             fi += surfacetension::pair_force(
                 vol_i * vol_i,
@@ -276,48 +261,6 @@ fn force_on(
                 fk,
                 d,
             );
-        }
-        if let Some((k, h, clamp)) = e.heat_mp {
-            if r < h {
-                let fk = quintic_f(h);
-                de += heatconduction_multiphase::pair_de(
-                    m_j,
-                    rho_i,
-                    rho_j,
-                    k,
-                    p.e[i] / p.cv[i],
-                    p.e[j] / p.cv[j],
-                    ti,
-                    tj,
-                    clamp,
-                    fk,
-                );
-            }
-        }
-        // the Lucy-kernel styles of the original package
-        for (coeff, state, visc) in [
-            (e.tait, &s.tait, Viscosity::Artificial),
-            (e.morris, &s.morris, Viscosity::Laminar),
-            (e.ideal, &s.ideal, Viscosity::Artificial),
-            (e.lj, &s.lj, Viscosity::Artificial),
-        ] {
-            let Some((a, h)) = coeff else { continue };
-            if r >= h {
-                continue;
-            }
-            let fk = lucy.f(r, h);
-            let (df, dr, dh) = meso::pair_terms(
-                visc, a, h, m_i, m_j, rho_i, rho_j, state[i], state[j], fk, d, v, r2,
-            );
-            fi += df;
-            drho += dr;
-            de += dh;
-        }
-        if let Some((dcoef, h)) = e.heat {
-            if r < h {
-                let fk = lucy.f(r, h);
-                de += heatconduction::pair_de(m_i, m_j, rho_i, rho_j, dcoef, p.e[i], p.e[j], fk);
-            }
         }
     }
     (fi, drho, de)

@@ -25,6 +25,8 @@ pub const STYLE: Style = Style {
     },
     doc: "colour gradient weighted by the interface tension α of each type pair, every N steps (quintic)",
     parse,
+    force: None,
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {

@@ -24,6 +24,8 @@ pub const STYLE: Style = Style {
     },
     doc: "wall tensions from a prescribed contact angle: `pair_coeff d w sph/contactangle θ g`",
     parse,
+    force: None,
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {

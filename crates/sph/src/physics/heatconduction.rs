@@ -5,7 +5,7 @@
 //!
 //! which for equal masses is ∂E/∂t = D∇²E. Antisymmetric in (i, j): Σ e is conserved.
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -23,6 +23,11 @@ pub const STYLE: Style = Style {
     },
     doc: "diffusion of the energy e with diffusivity D (Cleary & Monaghan 1999; Lucy)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -45,4 +50,18 @@ pub fn pair_de(
     f: f64,
 ) -> f64 {
     2.0 * m_i * m_j / (m_i + m_j) * ((rho_i + rho_j) / (rho_i * rho_j)) * d * (e_i - e_j) * f
+}
+
+fn particle_state(_: Option<&Coeff>, _: &ParticleState) -> [f64; 2] {
+    [0.0, 0.0]
+}
+
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::HeatConduction { d, .. } => PairTerm {
+            de: pair_de(q.m[0], q.m[1], q.rho[0], q.rho[1], d, q.e[0], q.e[1], q.f),
+            ..PairTerm::ZERO
+        },
+        _ => PairTerm::ZERO,
+    }
 }

@@ -5,9 +5,7 @@
 //!
 //! With k_ij the harmonic mean this is Cleary & Monaghan's 4k_ak_b/(k_a+k_b).
 
-use super::{
-    non_negative, numbers, positive, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind,
-};
+use super::{non_negative, numbers, positive, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -25,6 +23,11 @@ pub const STYLE: Style = Style {
     },
     doc: "heat conduction with T = e/cv and conductivity k of the pair (quintic)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -62,4 +65,31 @@ pub fn pair_de(
         (t_i, t_j) = super::heatconduction_phasechange::clamped(c, t_i, t_j, kind_i, kind_j);
     }
     m_j * 2.0 * k * (t_i - t_j) * f / (rho_i * rho_j)
+}
+
+fn particle_state(_: Option<&Coeff>, _: &ParticleState) -> [f64; 2] {
+    [0.0, 0.0]
+}
+
+/// Also the force term of [`super::heatconduction_phasechange`], whose coefficients carry the
+/// clamp.
+pub(super) fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::HeatConductionMultiphase { k, clamp, .. } => PairTerm {
+            de: pair_de(
+                q.m[1],
+                q.rho[0],
+                q.rho[1],
+                k,
+                q.e[0] / q.cv[0],
+                q.e[1] / q.cv[1],
+                q.kind[0],
+                q.kind[1],
+                clamp,
+                q.f,
+            ),
+            ..PairTerm::ZERO
+        },
+        _ => PairTerm::ZERO,
+    }
 }

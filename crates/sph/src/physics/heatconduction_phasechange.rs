@@ -7,7 +7,7 @@
 //! The clamp breaks the pair's antisymmetry, so Σ e is not conserved across a clamped pair
 //! (heat flowing into the clamped side is computed from T_c instead of T).
 
-use super::{count_error, numbers, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind};
+use super::{count_error, numbers, Arg, ArgError, Clamp, Coeff, Needs, Style, StyleKind, ForceTerm};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -25,6 +25,11 @@ pub const STYLE: Style = Style {
     },
     doc: "heat conduction with an interface temperature clamp: `k h [TI TJ]`, one of them NULL (quintic)",
     parse,
+    force: Some(ForceTerm {
+        state: |_, _| [0.0, 0.0],
+        pair: super::heatconduction_multiphase::pair,
+    }),
+    eos: None,
 };
 
 fn parse(args: &[Arg], i: u32, j: u32) -> Result<Coeff, ArgError> {

@@ -5,7 +5,7 @@
 //! Differs from the reference: the sound speed of the viscosity is the adiabatic
 //! `c = sqrt(γ(γ−1)u)`; the reference uses `sqrt((γ−1)u)` (docs/physics.md).
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState, meso::Viscosity};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -23,6 +23,11 @@ pub const STYLE: Style = Style {
     },
     doc: "ideal gas (γ = 1.4) with Monaghan artificial viscosity (Lucy)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -43,6 +48,17 @@ pub fn state(rho: f64, e: f64, m: f64) -> [f64; 2] {
     let p_over_rho2 = (GAMMA - 1.0) * u / rho;
     let c = (GAMMA * (GAMMA - 1.0) * u.max(0.0)).sqrt();
     [p_over_rho2, c]
+}
+
+fn particle_state(_: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
+    state(p.rho, p.e, p.mass)
+}
+
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::IdealGas { alpha, h } => super::meso::pair_term(Viscosity::Artificial, alpha, h, q),
+        _ => PairTerm::ZERO,
+    }
 }
 
 #[cfg(test)]

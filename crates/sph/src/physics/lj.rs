@@ -5,7 +5,7 @@
 //! Differs from the reference: the reference's "long-range correction" is added once per
 //! particle to P/ρ² ([`lrc`]); the reference adds it once per neighbour (docs/physics.md).
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState, meso::Viscosity};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -23,6 +23,11 @@ pub const STYLE: Style = Style {
     },
     doc: "Lennard-Jones fluid equation of state of Ree (1980) with Monaghan artificial viscosity (Lucy)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -69,4 +74,20 @@ pub fn lrc(h: f64) -> f64 {
 pub fn state(rho: f64, t: f64, lrc: f64) -> [f64; 2] {
     let (p, c) = pressure(rho, t);
     [p / (rho * rho) + lrc, c]
+}
+
+/// The long-range correction is that of the cutoff of the last line naming the type as I.
+fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
+    let lrc = match c {
+        Some(&Coeff::Lj { h, .. }) => lrc(h),
+        _ => 0.0,
+    };
+    state(p.rho, p.e / p.cv, lrc)
+}
+
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::Lj { alpha, h } => super::meso::pair_term(Viscosity::Artificial, alpha, h, q),
+        _ => PairTerm::ZERO,
+    }
 }

@@ -84,3 +84,12 @@ pub fn pair_terms(
         0.5 * coef * vr * f + visc_heat,
     )
 }
+
+/// [`pair_terms`] of a pair of the general force pass.
+#[inline(always)]
+pub fn pair_term(visc: Viscosity, a: f64, h: f64, q: &super::PairState) -> super::PairTerm {
+    let (f, drho, de) = pair_terms(
+        visc, a, h, q.m[0], q.m[1], q.rho[0], q.rho[1], q.state[0], q.state[1], q.f, q.d, q.v, q.r2,
+    );
+    super::PairTerm { f, drho, de }
+}

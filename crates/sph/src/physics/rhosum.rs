@@ -23,6 +23,8 @@ pub const STYLE: Style = Style {
     },
     doc: "density by kernel summation of the neighbours' masses, every N steps (quadric kernel)",
     parse,
+    force: None,
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {

@@ -23,6 +23,8 @@ pub const STYLE: Style = Style {
     },
     doc: "density as own mass times number density, every N steps (quintic; Hu & Adams 2006)",
     parse,
+    force: None,
+    eos: None,
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {

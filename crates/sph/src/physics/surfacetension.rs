@@ -25,6 +25,8 @@ pub const STYLE: Style = Style {
     },
     doc: "surface-stress force, corrected per-interface stress and Young-consistent rigid walls (quintic); `sph/surfacetension reference`: the reference's stress",
     parse,
+    force: None,
+    eos: None,
 };
 
 /// The parser of both forms.

@@ -27,6 +27,8 @@ pub const STYLE: Style = Style {
     },
     doc: "the reference's surface stress |c|(I/d − nn) of the summed colour gradient, walls as a phase",
     parse: super::surfacetension::parse,
+    force: None,
+    eos: None,
 };
 
 /// The surface stress Π of a particle with colour gradient `c` in dimension `dim`.

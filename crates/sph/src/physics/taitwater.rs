@@ -6,7 +6,7 @@
 //! ρ₀ and c₀ belong to type I of the `pair_coeff` line (the last line naming a type as I
 //! wins, as in the reference); α and h to the pair.
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState, TaitType, meso::Viscosity};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -24,6 +24,11 @@ pub const STYLE: Style = Style {
     },
     doc: "Tait equation of state, Monaghan artificial viscosity, continuity and energy equations (Lucy)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: Some(eos),
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -56,4 +61,30 @@ pub fn pressure(rho: f64, rho0: f64, c0: f64) -> f64 {
 #[inline]
 pub fn state(rho: f64, rho0: f64, c0: f64) -> [f64; 2] {
     [pressure(rho, rho0, c0) / (rho * rho), c0]
+}
+
+fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
+    match c {
+        Some(&Coeff::TaitWater { rho0, c0, .. }) => state(p.rho, rho0, c0),
+        _ => [0.0, 0.0],
+    }
+}
+
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::TaitWater { alpha, h, .. } => super::meso::pair_term(Viscosity::Artificial, alpha, h, q),
+        _ => PairTerm::ZERO,
+    }
+}
+
+fn eos(c: &Coeff) -> Option<TaitType> {
+    match *c {
+        Coeff::TaitWater { rho0, c0, .. } => Some(TaitType {
+            rho0,
+            c0,
+            gamma: 7.0,
+            pb: 1.0,
+        }),
+        _ => None,
+    }
 }

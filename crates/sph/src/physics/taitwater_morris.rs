@@ -2,7 +2,7 @@
 //! laminar viscosity of Morris, Fox & Zhu (1997) in the `meso` equations ([`super::meso`],
 //! Lucy kernel): the viscous force `m_i m_j 2μ/(ρ_iρ_j) F ṽ_ij` and its heating.
 
-use super::{non_negative, numbers, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState, TaitType, meso::Viscosity};
 use crate::kernel::Kernel;
 
 /// The table entry.
@@ -20,6 +20,11 @@ pub const STYLE: Style = Style {
     },
     doc: "Tait equation of state, Morris (1997) laminar viscosity μ (Lucy)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: Some(eos),
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -32,4 +37,30 @@ fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
         mu: v[2],
         h: v[3],
     })
+}
+
+fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
+    match c {
+        Some(&Coeff::TaitWaterMorris { rho0, c0, .. }) => super::taitwater::state(p.rho, rho0, c0),
+        _ => [0.0, 0.0],
+    }
+}
+
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    match *c {
+        Coeff::TaitWaterMorris { mu, h, .. } => super::meso::pair_term(Viscosity::Laminar, mu, h, q),
+        _ => PairTerm::ZERO,
+    }
+}
+
+fn eos(c: &Coeff) -> Option<TaitType> {
+    match *c {
+        Coeff::TaitWaterMorris { rho0, c0, .. } => Some(TaitType {
+            rho0,
+            c0,
+            gamma: 7.0,
+            pb: 1.0,
+        }),
+        _ => None,
+    }
 }

@@ -9,7 +9,7 @@
 //! No dρ/dt and no de/dt: density comes from `sph/rhosum/multiphase`. ρ₀, c₀, γ and p_b
 //! belong to type I of the `pair_coeff` line, η and h to the pair.
 
-use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind};
+use super::{non_negative, numbers, positive, Arg, ArgError, Coeff, Needs, Style, StyleKind, ForceTerm, PairState, PairTerm, ParticleState, TaitType};
 use crate::kernel::Kernel;
 use glam::DVec3;
 
@@ -28,6 +28,11 @@ pub const STYLE: Style = Style {
     },
     doc: "Tait equation of state with background pressure, Adami inter-particle pressure, Hu–Adams viscosity (quintic)",
     parse,
+    force: Some(ForceTerm {
+        state: particle_state,
+        pair,
+    }),
+    eos: Some(eos),
 };
 
 fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
@@ -87,6 +92,46 @@ pub fn pair_force(
     v_ij: DVec3,
 ) -> DVec3 {
     (vol2_sum * f) * (eta * v_ij - p_tilde * r_ij)
+}
+
+fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
+    match c.and_then(eos) {
+        Some(t) => [pressure(p.rho, t.rho0, t.c0, t.gamma, t.pb), 0.0],
+        None => [0.0, 0.0],
+    }
+}
+
+fn eos(c: &Coeff) -> Option<TaitType> {
+    match *c {
+        Coeff::TaitWaterMultiphase {
+            rho0, c0, gamma, pb, ..
+        } => Some(TaitType {
+            rho0,
+            c0,
+            gamma,
+            pb,
+        }),
+        _ => None,
+    }
+}
+
+/// `(V_i² + V_j²) F (η ṽ_ij − p̃ r_ij)`; a mirroring rigid wall pushes with the fluid
+/// particle's own pressure instead of p̃.
+fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+    let Coeff::TaitWaterMultiphase { eta, .. } = *c else {
+        return PairTerm::ZERO;
+    };
+    let [p_i, p_j] = [q.state[0][0], q.state[1][0]];
+    let p_tilde = match q.mirror {
+        1 => p_i,
+        2 => p_j,
+        _ => pair_pressure(q.rho[0], q.rho[1], p_i, p_j),
+    };
+    let (vol_i, vol_j) = (q.m[0] / q.rho[0], q.m[1] / q.rho[1]);
+    PairTerm {
+        f: pair_force(vol_i * vol_i + vol_j * vol_j, p_tilde, eta, q.f, q.d, q.v),
+        ..PairTerm::ZERO
+    }
 }
 
 #[cfg(test)]

@@ -34,7 +34,7 @@ impl Simulation {
             surface_stress::hold_wall_density(
                 ff,
                 &mut self.particles,
-                &mut self.scratch.wall,
+                &mut self.wall,
                 self.nlist.generation,
             ); // wetting
             self.halo.forward(&mut self.particles, Field::Density);
@@ -65,7 +65,7 @@ impl Simulation {
                     &mut self.particles,
                     &self.nlist,
                     &mut self.fscratch,
-                    &mut self.scratch.wall,
+                    &mut self.wall,
                     self.halo.sources(),
                     colour_due && per_interface,
                 );
@@ -84,7 +84,7 @@ impl Simulation {
                 &mut self.nlist,
                 &mut self.fscratch,
             );
-            surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.scratch.wall);
+            surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
             self.timings.colour += (t2 - t1).as_secs_f64();
@@ -102,7 +102,7 @@ impl Simulation {
             surface_stress::hold_wall_density(
                 ff,
                 &mut self.particles,
-                &mut self.scratch.wall,
+                &mut self.wall,
                 self.nlist.generation,
             ); // wetting
             self.halo.forward(&mut self.particles, Field::Density);
@@ -119,12 +119,13 @@ impl Simulation {
             ff,
             &self.particles,
             &self.nlist,
-            &mut self.scratch,
+            &mut self.scratch.stress,
+            &mut self.wall,
             self.halo.sources(),
         );
         let t3 = Instant::now();
         general::force_pass(ff, &mut self.particles, &self.nlist, &self.scratch);
-        surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.scratch.wall);
+        surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
         let t4 = Instant::now();
         self.timings.density += (t1 - t0).as_secs_f64();
         self.timings.colour += (t2 - t1).as_secs_f64();

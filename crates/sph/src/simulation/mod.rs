@@ -25,6 +25,7 @@ use crate::particles::{Field, ParticleInit, Particles};
 use crate::passes::fused::{self, FusedPair, FusedScratch};
 use crate::passes::general::Scratch;
 use crate::passes::surface_stress;
+use crate::passes::surface_stress::WallScratch;
 use std::time::Instant;
 
 /// What the run loop asks of its caller (the script layer, a test, an application).
@@ -177,6 +178,8 @@ pub struct Simulation {
     halo: PeriodicHalo,
     nlist: NeighborList,
     scratch: Scratch,
+    /// The rigid-wall state of the corrected surface stress.
+    wall: WallScratch,
     fused: Option<Vec<FusedPair>>,
     fscratch: FusedScratch,
     buf: Vec<f64>,
@@ -264,6 +267,7 @@ impl Simulation {
             halo: PeriodicHalo::new(),
             nlist: NeighborList::default(),
             scratch: Scratch::default(),
+            wall: WallScratch::default(),
             fused: None,
             fscratch: FusedScratch::default(),
             buf: Vec::new(),

@@ -28,7 +28,7 @@ use crate::interactions::{ForceField, TaitType};
 use crate::kernel::Kernel;
 use crate::particles::Particles;
 use crate::physics::surfacetension::Sym3;
-use crate::physics::{surfacetension_reference, taitwater_multiphase, Clamp, StyleKind};
+use crate::physics::{surfacetension_reference, taitwater_multiphase, Clamp, Coeff, StyleKind};
 use rayon::prelude::*;
 
 /// The per-type-pair coefficients the fused passes read (one small table entry).
@@ -116,17 +116,45 @@ pub struct FusedScratch {
     pub(super) row_bufs: Vec<Vec<u32>>,
 }
 
-/// The table of the fused passes, when every style is a quintic multiphase style and every
-/// pair uses one cutoff for all its terms; `None` sends the force field to the general passes.
+/// The styles the fused passes run: the quintic multiphase styles of the reference's
+/// multiphase examples. Any other style on the `pair_style` line sends the force field to
+/// the general passes.
+const FUSED_STYLES: &[StyleKind] = &[
+    StyleKind::RhoSumMultiphase,
+    StyleKind::ColorGradient,
+    StyleKind::SurfaceTension,
+    StyleKind::SurfaceTensionReference,
+    StyleKind::ContactAngle,
+    StyleKind::TaitWaterMultiphase,
+    StyleKind::HeatConductionMultiphase,
+    StyleKind::HeatConductionPhaseChange,
+];
+
+/// The table of the fused passes, when every style is one of [`FUSED_STYLES`] and every
+/// pair uses one cutoff for all its terms; `None` sends the force field to the general
+/// passes.
 pub fn table(ff: &ForceField) -> Option<Vec<FusedPair>> {
-    // every style's pair terms use the quintic (sph/contactangle has none of its own)
-    let quintic = |k: StyleKind| matches!(k.style().kernel, Some(Kernel::Quintic) | None);
-    if !ff.styles().iter().all(|s| quintic(s.kind)) {
+    if !ff.styles().iter().all(|s| FUSED_STYLES.contains(&s.kind)) {
         return None;
     }
     let kernel = Kernel::Quintic.in_dim(ff.dim);
+    let nt1 = ff.ntypes + 1;
     let mut out = Vec::with_capacity(ff.table.len());
-    for e in &ff.table {
+    for (k, e) in ff.table.iter().enumerate() {
+        let (a, b) = ((k / nt1) as u32, (k % nt1) as u32);
+        let multiphase = match ff.force_coeff(StyleKind::TaitWaterMultiphase, a, b) {
+            Some(Coeff::TaitWaterMultiphase { eta, h, .. }) => Some((eta, h)),
+            _ => None,
+        };
+        let heat = [
+            StyleKind::HeatConductionMultiphase,
+            StyleKind::HeatConductionPhaseChange,
+        ]
+        .into_iter()
+        .find_map(|s| match ff.force_coeff(s, a, b) {
+            Some(Coeff::HeatConductionMultiphase { k, h, clamp }) => Some((k, h, clamp)),
+            _ => None,
+        });
         let mut hs: Vec<f64> = Vec::new();
         if e.rho_h > 0.0 {
             hs.push(e.rho_h);
@@ -137,10 +165,10 @@ pub fn table(ff: &ForceField) -> Option<Vec<FusedPair>> {
         if e.surface_h > 0.0 {
             hs.push(e.surface_h);
         }
-        if let Some((_, h)) = e.multiphase {
+        if let Some((_, h)) = multiphase {
             hs.push(h);
         }
-        if let Some((_, h, _)) = e.heat_mp {
+        if let Some((_, h, _)) = heat {
             hs.push(h);
         }
         if hs.is_empty() {
@@ -161,9 +189,9 @@ pub fn table(ff: &ForceField) -> Option<Vec<FusedPair>> {
             f_norm: kernel.f_norm(h),
             rho: e.rho_h > 0.0,
             alpha: e.colour.map(|c| c.1).unwrap_or(0.0),
-            eta: e.multiphase.map(|m| m.0),
+            eta: multiphase.map(|m| m.0),
             surface: e.surface_h > 0.0,
-            heat: e.heat_mp.map(|(k, _, c)| (k, c)),
+            heat: heat.map(|(k, _, c)| (k, c)),
             mirror: e.mirror,
         });
     }

@@ -11,7 +11,6 @@
 mod particle;
 
 use super::fused::{FusedPair, FusedScratch};
-use super::general::Scratch;
 use crate::interactions::ForceField;
 use crate::kernel::Kernel;
 use crate::neighbors::NeighborList;
@@ -90,9 +89,16 @@ fn needs_per_interface(ff: &ForceField, p: &Particles, stress: &mut Vec<Sym3>) -
 
 /// General passes: overwrite the stress of `prepare` according to the force field's form
 /// (the colour vector stays the one of the colour pass).
-pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratch, src: &[u32]) {
+pub fn general(
+    ff: &ForceField,
+    p: &Particles,
+    nl: &NeighborList,
+    stress: &mut Vec<Sym3>,
+    ws: &mut WallScratch,
+    src: &[u32],
+) {
     let dim = ff.dim();
-    if !needs_per_interface(ff, p, &mut s.stress) {
+    if !needs_per_interface(ff, p, stress) {
         return;
     }
     let form = ff.stress_form();
@@ -100,16 +106,15 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
     let kernel = Kernel::Quintic.in_dim(dim);
     // every entry of the wall force is written here: `wall_force` must not take the fused
     // path's active list for it
-    (s.wall.active_gen, s.wall.zeroed_gen) = (u64::MAX, u64::MAX);
-    s.wall.vol.resize(p.n_total(), 0.0);
-    s.wall
-        .vol
+    (ws.active_gen, ws.zeroed_gen) = (u64::MAX, u64::MAX);
+    ws.vol.resize(p.n_total(), 0.0);
+    ws.vol
         .par_iter_mut()
         .enumerate()
         .for_each(|(i, v)| *v = p.mass[i] / p.rho[i]);
     let ctx = Ctx {
         x: &p.x,
-        vol: &s.wall.vol,
+        vol: &ws.vol,
         kind: &p.kind,
         wall: &p.wall,
         rigid: ff.rigid_types(),
@@ -119,11 +124,11 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
     };
     let colour = |a: usize, b: usize| ff.pair(a as u32, b as u32).colour;
 
-    s.stress.resize(p.n_total(), Sym3::default());
-    s.wall.force.resize(n, DVec3::ZERO);
-    s.stress[..n]
+    stress.resize(p.n_total(), Sym3::default());
+    ws.force.resize(n, DVec3::ZERO);
+    stress[..n]
         .par_iter_mut()
-        .zip(s.wall.force[..n].par_iter_mut())
+        .zip(ws.force[..n].par_iter_mut())
         .enumerate()
         .for_each(|(i, (o, wf))| {
             let ti = p.kind[i] as usize;
@@ -146,7 +151,7 @@ pub fn general(ff: &ForceField, p: &Particles, nl: &NeighborList, s: &mut Scratc
                 pairs,
             );
         });
-    to_ghosts(&mut s.stress, n, src);
+    to_ghosts(stress, n, src);
 }
 
 /// Whether [`fused`] computes the stress itself (the per-interface forms), so that the fused
