@@ -137,7 +137,7 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             Err(cmd.error_at(3, format!("compute {style}: takes no arguments")))
         }
     };
-    let kind = match style {
+    let kind = match crate::host::names::compute_style(style) {
         "meso_rho/atom" => no_args(Kind::Rho)?,
         "meso_e/atom" => no_args(Kind::E)?,
         "meso_t/atom" => no_args(Kind::T)?,

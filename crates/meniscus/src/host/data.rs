@@ -20,10 +20,10 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             }
         }
         let sim = super::need_sim(&mut m.sim, cmd)?;
-        let style = if sim.per_type_mass {
-            AtomStyle::Meso
-        } else {
-            AtomStyle::Multiphase
+        let style = match m.st.atom_style {
+            Some(s) if s.per_type_mass() == sim.per_type_mass => s,
+            _ if sim.per_type_mass => AtomStyle::Meso,
+            _ => AtomStyle::Multiphase,
         };
         let text = format_data(
             &sim.particles,
@@ -103,7 +103,7 @@ pub fn format_data(
     for (a, name) in ["x", "y", "z"].iter().enumerate() {
         let _ = writeln!(s, "{:e} {:e} {name}lo {name}hi", d.lo[a], d.hi[a]);
     }
-    if style == AtomStyle::Meso && type_mass.iter().any(|m| m.is_some()) {
+    if style.per_type_mass() && type_mass.iter().any(|m| m.is_some()) {
         s.push_str("\nMasses\n\n");
         for (t, m) in type_mass.iter().enumerate() {
             if let Some(m) = m {
@@ -118,7 +118,7 @@ pub fn format_data(
         let x = p.x[i];
         let im = p.image[i];
         let _ = match style {
-            AtomStyle::Meso => writeln!(
+            AtomStyle::Meso | AtomStyle::Sph => writeln!(
                 s,
                 "{} {} {:e} {:e} {:e} {:e} {:e} {:e} {} {} {}",
                 p.id[i], p.kind[i], p.rho[i], p.e[i], p.cv[i], x.x, x.y, x.z, im[0], im[1], im[2]
@@ -230,7 +230,7 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
                 out.masses.push((num(w[0], ln)? as u32, num(w[1], ln)?));
             }
             Some("Atoms") => {
-                let base = if style == AtomStyle::Meso { 8 } else { 9 };
+                let base = if style.per_type_mass() { 8 } else { 9 };
                 if w.len() != base && w.len() != base + 3 {
                     return Err(format!(
                         "line {}: atom_style {} takes {} or {} columns ({}), found {}",
@@ -238,7 +238,7 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
                         style.name(),
                         base,
                         base + 3,
-                        if style == AtomStyle::Meso {
+                        if style.per_type_mass() {
                             "id type rho e cv x y z [ix iy iz]"
                         } else {
                             "id type rho mass e cv x y z [ix iy iz]"
@@ -250,7 +250,7 @@ pub fn parse_data(text: &str, style: AtomStyle) -> std::result::Result<DataFile,
                     .iter()
                     .map(|t| num(t, ln))
                     .collect::<std::result::Result<_, _>>()?;
-                let (rho, mass, e, cv, x0) = if style == AtomStyle::Meso {
+                let (rho, mass, e, cv, x0) = if style.per_type_mass() {
                     (v[2], 0.0, v[3], v[4], 5)
                 } else {
                     (v[2], v[3], v[4], v[5], 6)

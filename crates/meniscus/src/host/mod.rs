@@ -18,6 +18,7 @@ pub mod data;
 pub mod dcd;
 pub mod dump;
 pub mod fixes;
+pub mod names;
 pub mod pair;
 pub mod run;
 pub mod setup;
@@ -82,6 +83,8 @@ pub enum AtomStyle {
     Meso,
     /// `meso/multiphase`: masses per particle.
     Multiphase,
+    /// `sph`, current LAMMPS's name of `meso`: masses per type.
+    Sph,
 }
 
 impl AtomStyle {
@@ -90,7 +93,13 @@ impl AtomStyle {
         match self {
             AtomStyle::Meso => "meso",
             AtomStyle::Multiphase => "meso/multiphase",
+            AtomStyle::Sph => "sph",
         }
+    }
+
+    /// Whether masses are per type (`mass`) rather than per particle.
+    pub fn per_type_mass(self) -> bool {
+        self != AtomStyle::Multiphase
     }
 }
 

@@ -3,6 +3,7 @@
 
 mod commands_doc;
 mod common;
+mod current_names;
 mod errors;
 mod examples;
 mod runs;

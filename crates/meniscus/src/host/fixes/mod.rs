@@ -63,8 +63,8 @@ const fn style(
 
 /// Every fix style, in the order of the command table.
 pub const STYLES: &[FixStyle] = &[
-    style("meso", "(velocity Verlet of x, v, ρ and e)", integrate::meso),
-    style("meso/stationary", "(ρ and e only, particles stay put)", integrate::stationary),
+    style("meso", "(velocity Verlet of x, v, ρ and e, also as `sph`, current LAMMPS's name)", integrate::meso),
+    style("meso/stationary", "(ρ and e only, particles stay put, also as `sph/stationary`)", integrate::stationary),
     style("setforce", "Fx Fy Fz (number, v_ or NULL) [region R]", force::setforce),
     style("addforce", "Fx Fy Fz (number or v_) [region R]", force::addforce),
     style("gravity", "g vector x y z (g a number or v_)", force::gravity),
@@ -166,7 +166,7 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     let name = cmd.words[3].text.as_str();
     let entry = STYLES
         .iter()
-        .find(|s| s.name == name)
+        .find(|s| s.name == crate::host::names::fix_style(name))
         .ok_or_else(|| style_error(cmd, name))?;
     let st = &mut m.st;
     let made = (entry.parse)(&mut Args {

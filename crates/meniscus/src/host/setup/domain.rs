@@ -69,8 +69,9 @@ pub(super) fn atom_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     m.st.atom_style = Some(match cmd.words[1].text.as_str() {
         "meso" => AtomStyle::Meso,
         "meso/multiphase" => AtomStyle::Multiphase,
+        "sph" => AtomStyle::Sph,
         "atomic" | "charge" | "full" | "molecular" | "sphere" | "bond" | "angle"
-        | "ellipsoid" | "hybrid" | "dpd" | "sph" | "body" | "line" | "tri"
+        | "ellipsoid" | "hybrid" | "dpd" | "body" | "line" | "tri"
         | "peri" | "electron" | "dipole" | "template" | "wavepacket" => {
             return Err(cmd.error_at(0, format!(
                 "atom_style '{}' is a valid LAMMPS style that meniscus does not support (use meso or meso/multiphase)",
@@ -140,8 +141,8 @@ pub fn make_sim(
         ));
     }
     let domain = Domain::new(m.st.dim, lo, hi, m.st.boundary);
-    let mut sim = Simulation::new(domain, ntypes, style == AtomStyle::Meso)
-        .map_err(|e| engine_err(cmd, e))?;
+    let mut sim =
+        Simulation::new(domain, ntypes, style.per_type_mass()).map_err(|e| engine_err(cmd, e))?;
     sim.dt = m.st.dt.unwrap_or(m.st.units.default_dt());
     sim.neighbor.skin = m.st.skin;
     m.sim = Some(sim);

@@ -103,7 +103,7 @@ pub(super) fn set(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> 
     while k < cmd.words.len() {
         let kw = cmd.words[k].text.clone();
         let mut count = 0usize;
-        match kw.as_str() {
+        match crate::host::names::set_keyword(&kw) {
             "type/fraction" => {
                 let ntypes = m.sim.as_ref().map_or(0, |s| s.ntypes);
                 let (t, _) = type_range(cmd, k, ntypes)?;
@@ -143,7 +143,7 @@ pub(super) fn set(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> 
                         continue;
                     }
                     let x = v[i];
-                    match kw.as_str() {
+                    match crate::host::names::set_keyword(&kw) {
                         "type" => {
                             let t = x as i64;
                             if t < 1 || t > ntypes as i64 || x.fract() != 0.0 {
