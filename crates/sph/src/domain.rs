@@ -36,6 +36,9 @@ pub struct Domain {
     pub hi: DVec3,
     /// Boundary of x, y, z.
     pub boundary: [Boundary; 3],
+    /// LAMMPS's margin of the shrink-wrapped faces: 10⁻⁴ of the box length at creation, per
+    /// axis (the faces sit that far beyond the outermost particles).
+    pub shrink_margin: DVec3,
 }
 
 impl Domain {
@@ -46,6 +49,7 @@ impl Domain {
             lo,
             hi,
             boundary,
+            shrink_margin: 1e-4 * (hi - lo),
         }
     }
 
@@ -101,9 +105,10 @@ impl Domain {
         }
     }
 
-    /// Moves shrink-wrapped faces to the extent of the owned particles (with a margin of
-    /// `pad` so that no particle sits exactly on a face).
-    pub fn shrink_wrap(&mut self, p: &Particles, pad: f64) {
+    /// Moves shrink-wrapped faces to the extent of the owned particles, with LAMMPS's margin
+    /// [`Domain::shrink_margin`] (so that no particle sits on a face, and the volume is
+    /// LAMMPS's).
+    pub fn shrink_wrap(&mut self, p: &Particles) {
         let n = p.n_local();
         if n == 0 {
             return;
@@ -117,8 +122,8 @@ impl Domain {
                 lo = lo.min(x[a]);
                 hi = hi.max(x[a]);
             }
-            self.lo[a] = lo - pad;
-            self.hi[a] = hi + pad;
+            self.lo[a] = lo - self.shrink_margin[a];
+            self.hi[a] = hi + self.shrink_margin[a];
         }
     }
 

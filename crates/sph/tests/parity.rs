@@ -255,12 +255,29 @@ fn state(sim: &Simulation) -> State {
     s
 }
 
-/// Largest difference of each quantity relative to its largest magnitude.
-fn compare(c: &Case, steps: u64) -> [f64; 5] {
+/// Hooks that ask for the pair virial at every force evaluation.
+struct WantVirial;
+
+impl Hooks for WantVirial {
+    fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
+        Err("no fields".into())
+    }
+    fn virial_due(&mut self, _: u64) -> bool {
+        true
+    }
+}
+
+/// Largest difference of each quantity relative to its largest magnitude (ρ, c, f, dρ/dt,
+/// de/dt), and of the pair virial relative to its length.
+fn compare(c: &Case, steps: u64) -> [f64; 6] {
     let mut general = build(c, false);
     let mut fused = build(c, true);
-    general.run(steps, &mut NoHooks).unwrap();
-    fused.run(steps, &mut NoHooks).unwrap();
+    general.run(steps, &mut WantVirial).unwrap();
+    fused.run(steps, &mut WantVirial).unwrap();
+    let (wg, wf) = (general.virial().unwrap(), fused.virial().unwrap());
+    assert_eq!(wg.0, wf.0);
+    assert!(wg.1.length() > 0.0, "the virial under test is there");
+    let rel_virial = (wg.1 - wf.1).length() / wg.1.length();
     assert_eq!(general.path(), "general");
     assert_eq!(fused.path(), "fused", "the fused path must accept this mix");
     let (a, b) = (state(&general), state(&fused));
@@ -281,8 +298,10 @@ fn compare(c: &Case, steps: u64) -> [f64; 5] {
             scale[k] = scale[k].max(m[k]);
         }
     }
-    let rel: [f64; 5] = std::array::from_fn(|k| {
-        if scale[k] > 0.0 {
+    let rel: [f64; 6] = std::array::from_fn(|k| {
+        if k == 5 {
+            rel_virial
+        } else if scale[k] > 0.0 {
             worst[k] / scale[k]
         } else {
             worst[k]
@@ -299,10 +318,13 @@ fn compare(c: &Case, steps: u64) -> [f64; 5] {
 fn check(name: &str, c: &Case, steps: u64) {
     let rel = compare(c, steps);
     println!(
-        "{name}: relative differences ρ {:.1e} c {:.1e} f {:.1e} dρ/dt {:.1e} de/dt {:.1e}",
-        rel[0], rel[1], rel[2], rel[3], rel[4]
+        "{name}: relative differences ρ {:.1e} c {:.1e} f {:.1e} dρ/dt {:.1e} de/dt {:.1e} virial {:.1e}",
+        rel[0], rel[1], rel[2], rel[3], rel[4], rel[5]
     );
-    for (k, what) in ["rho", "colour", "force", "drho", "de"].iter().enumerate() {
+    for (k, what) in ["rho", "colour", "force", "drho", "de", "virial"]
+        .iter()
+        .enumerate()
+    {
         assert!(
             rel[k] <= 1e-12,
             "{name}: {what} differs by {:.3e} of its largest value",

@@ -14,6 +14,11 @@ struct StepHooks<'a> {
     st: &'a State,
     type_mass: Vec<Option<f64>>,
     per_type_mass: bool,
+    /// The run's set-up step and last step.
+    first_step: u64,
+    last_step: u64,
+    /// Output fixes (print, ave/time, ...) exist: they may read `press` on any step.
+    output_fixes: bool,
 }
 
 impl sph::Hooks for StepHooks<'_> {
@@ -39,6 +44,7 @@ impl sph::Hooks for StepHooks<'_> {
             fixes: &[],
             type_mass: &self.type_mass,
             per_type_mass: self.per_type_mass,
+            virial: None,
         };
         let mut ctx = Ctx {
             data: Some(data),
@@ -57,6 +63,16 @@ impl sph::Hooks for StepHooks<'_> {
         }
         out.copy_from_slice(&v);
         Ok(())
+    }
+
+    /// The pair virial where output may read `press`: the thermo steps (with the set-up and
+    /// the run's last step) and, when output fixes exist, every step.
+    fn virial_due(&mut self, step: u64) -> bool {
+        let every = self.st.thermo.every;
+        self.output_fixes
+            || step == self.first_step
+            || step == self.last_step
+            || (every > 0 && step.is_multiple_of(every))
     }
 }
 
@@ -309,6 +325,7 @@ fn chunk_loop(
     hfixes: &mut [fixes::HostFix],
 ) -> Result<()> {
     let natoms = sim.particles.n_local();
+    let first_step = sim.step;
     let t_setup = Instant::now();
     {
         let mut hooks = StepHooks {
@@ -316,6 +333,9 @@ fn chunk_loop(
             st,
             type_mass: sim.type_mass.clone(),
             per_type_mass: sim.per_type_mass,
+            first_step,
+            last_step: first_step + n,
+            output_fixes: !hfixes.is_empty(),
         };
         if pre || sim.neighbor_list().offsets.is_empty() {
             sim.setup(&mut hooks)
@@ -349,6 +369,9 @@ fn chunk_loop(
                 st,
                 type_mass: sim.type_mass.clone(),
                 per_type_mass: sim.per_type_mass,
+                first_step,
+                last_step: first_step + n,
+                output_fixes: !hfixes.is_empty(),
             };
             if let Err(e) = sim.step(&mut hooks) {
                 progress.finish();

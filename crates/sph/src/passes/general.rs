@@ -143,8 +143,16 @@ pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
 }
 
 /// Pass 3: forces, dρ/dt and de/dt of owned particles from every term (overwrites f, drho,
-/// de of owned particles; constraints come after).
-pub fn force_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList, s: &Scratch) {
+/// de of owned particles; constraints come after). With `virial`, also the pair virial
+/// `Σ_pairs f_c r_ij ⊗ r_ij` (diagonal; [`crate::physics::PairTerm::central`]), summed per
+/// chunk and then over the chunks in order, so that it does not depend on the thread count.
+pub fn force_pass(
+    ff: &ForceField,
+    p: &mut Particles,
+    nl: &NeighborList,
+    s: &Scratch,
+    virial: bool,
+) -> Option<DVec3> {
     let n = p.n_local();
     let kernels: Vec<KernelFn> = ff
         .force_styles
@@ -162,26 +170,41 @@ pub fn force_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList, s: &Scr
         kind: &p.kind,
     };
     let (f, drho, de) = (&mut p.f[..n], &mut p.drho[..n], &mut p.de[..n]);
-    f.par_chunks_mut(CHUNK)
+    let chunks = f
+        .par_chunks_mut(CHUNK)
         .zip(drho.par_chunks_mut(CHUNK))
         .zip(de.par_chunks_mut(CHUNK))
-        .enumerate()
-        .for_each(|(c, ((fc, drc), dec))| {
+        .enumerate();
+    if !virial {
+        chunks.for_each(|(c, ((fc, drc), dec))| {
             for k in 0..fc.len() {
                 let i = c * CHUNK + k;
-                let (fi, dri, dei) = force_on(ff, i, &ctx, nl, s, &kernels, &quintic);
-                fc[k] = fi;
-                drc[k] = dri;
-                dec[k] = dei;
+                let (fi, dri, dei, _) = force_on::<false>(ff, i, &ctx, nl, s, &kernels, &quintic);
+                (fc[k], drc[k], dec[k]) = (fi, dri, dei);
             }
         });
+        return None;
+    }
+    let per_chunk: Vec<DVec3> = chunks
+        .map(|(c, ((fc, drc), dec))| {
+            let mut w = DVec3::ZERO;
+            for k in 0..fc.len() {
+                let i = c * CHUNK + k;
+                let (fi, dri, dei, wi) = force_on::<true>(ff, i, &ctx, nl, s, &kernels, &quintic);
+                (fc[k], drc[k], dec[k]) = (fi, dri, dei);
+                w += wi;
+            }
+            w
+        })
+        .collect();
+    Some(per_chunk.iter().fold(DVec3::ZERO, |a, &w| a + w))
 }
 
 /// The sum over neighbours of particle `i` (one row of pass 3): the force term of every
 /// force style of the pair, each through its style's pair function, then the surface
 /// stress.
 #[inline]
-fn force_on(
+fn force_on<const VIRIAL: bool>(
     ff: &ForceField,
     i: usize,
     p: &PassInputs,
@@ -189,7 +212,7 @@ fn force_on(
     s: &Scratch,
     kernels: &[KernelFn],
     quintic: &KernelFn,
-) -> (DVec3, f64, f64) {
+) -> (DVec3, f64, f64, DVec3) {
     let nt1 = ff.ntypes + 1;
     let ti = p.kind[i];
     let row = ti as usize * nt1..(ti as usize + 1) * nt1;
@@ -199,6 +222,8 @@ fn force_on(
     let mut fi = DVec3::ZERO;
     let mut drho = 0.0;
     let mut de = 0.0;
+    // each pair is in the rows of both its particles: half of its virial here
+    let mut vir = DVec3::ZERO;
     for &j in nl.of(i) {
         let j = j as usize;
         let tj = p.kind[j];
@@ -243,6 +268,9 @@ fn force_on(
             fi += out.f;
             drho += out.drho;
             de += out.de;
+            if VIRIAL {
+                vir += (0.5 * out.central) * (d * d);
+            }
         }
         if e.surface_h > r {
             let fk = match last {
@@ -263,7 +291,7 @@ fn force_on(
             );
         }
     }
-    (fi, drho, de)
+    (fi, drho, de, vir)
 }
 
 /// Read-only per-particle arrays of pass 3.

@@ -85,6 +85,10 @@ impl Simulation {
                 &mut self.fscratch,
             );
             surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
+            if self.virial_due {
+                let w = fused::virial(table, nt1, &self.particles, &self.nlist, &self.fscratch);
+                self.virial = Some((self.step, w));
+            }
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
             self.timings.colour += (t2 - t1).as_secs_f64();
@@ -124,7 +128,14 @@ impl Simulation {
             self.halo.sources(),
         );
         let t3 = Instant::now();
-        general::force_pass(ff, &mut self.particles, &self.nlist, &self.scratch);
+        let virial = general::force_pass(
+            ff,
+            &mut self.particles,
+            &self.nlist,
+            &self.scratch,
+            self.virial_due,
+        );
+        self.virial = virial.map(|w| (self.step, w));
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
         let t4 = Instant::now();
         self.timings.density += (t1 - t0).as_secs_f64();

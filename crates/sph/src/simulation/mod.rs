@@ -26,6 +26,7 @@ use crate::passes::fused::{self, FusedPair, FusedScratch};
 use crate::passes::general::Scratch;
 use crate::passes::surface_stress;
 use crate::passes::surface_stress::WallScratch;
+use glam::DVec3;
 use std::time::Instant;
 
 /// What the run loop asks of its caller (the script layer, a test, an application).
@@ -44,6 +45,11 @@ pub trait Hooks {
     /// Called after every completed step.
     fn end_of_step(&mut self, _sim: &Simulation) -> Result<Control> {
         Ok(Control::Continue)
+    }
+    /// Whether the force evaluation of `step` must also sum the pair virial
+    /// ([`Simulation::virial`]), as LAMMPS does on the steps whose output needs it.
+    fn virial_due(&mut self, _step: u64) -> bool {
+        false
     }
 }
 
@@ -180,6 +186,10 @@ pub struct Simulation {
     scratch: Scratch,
     /// The rigid-wall state of the corrected surface stress.
     wall: WallScratch,
+    /// Whether this step's force evaluation sums the pair virial.
+    virial_due: bool,
+    /// The pair virial of the last force evaluation that summed it, and its step.
+    virial: Option<(u64, DVec3)>,
     fused: Option<Vec<FusedPair>>,
     fscratch: FusedScratch,
     buf: Vec<f64>,
@@ -268,6 +278,8 @@ impl Simulation {
             nlist: NeighborList::default(),
             scratch: Scratch::default(),
             wall: WallScratch::default(),
+            virial_due: false,
+            virial: None,
             fused: None,
             fscratch: FusedScratch::default(),
             buf: Vec::new(),
@@ -320,6 +332,13 @@ impl Simulation {
         } else {
             "general"
         }
+    }
+
+    /// The pair virial `Σ_pairs f_c r_ij ⊗ r_ij` (diagonal: xx, yy, zz) of the last force
+    /// evaluation that summed it ([`Hooks::virial_due`]), with its step; the pressure is
+    /// `(2 KE + W_xx + W_yy [+ W_zz]) / (d V)`.
+    pub fn virial(&self) -> Option<(u64, DVec3)> {
+        self.virial
     }
 
     /// Neighbour list in use.
@@ -441,6 +460,7 @@ impl Simulation {
             surface_stress::set_up_wall_geometry(ff, &self.domain, &mut self.particles);
             self.halo.forward(&mut self.particles, Field::Wall);
         }
+        self.virial_due = hooks.virial_due(self.step);
         self.compute_forces();
         self.post_force(hooks)?;
         self.check_blow_up(None)?;
@@ -457,6 +477,7 @@ impl Simulation {
         let stale = self.initial_integrate();
         self.timings.integrate += t0.elapsed().as_secs_f64();
         self.refresh_neighbors(stale)?;
+        self.virial_due = hooks.virial_due(self.step);
         self.compute_forces();
         let t1 = Instant::now();
         self.post_force(hooks)?;

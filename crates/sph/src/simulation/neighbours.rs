@@ -33,7 +33,7 @@ impl Simulation {
         let skin = self.skin();
         let range = (rc + skin).max(1e-300);
         if self.domain.boundary.contains(&Boundary::Shrink) {
-            self.domain.shrink_wrap(&self.particles, 1e-6 * range);
+            self.domain.shrink_wrap(&self.particles);
         }
         if let Some(i) = self.domain.first_outside(&self.particles) {
             let p = &self.particles;

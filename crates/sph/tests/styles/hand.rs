@@ -98,6 +98,9 @@ pub struct Rates {
 pub struct Sums {
     pub rates: Vec<Rates>,
     pub size: Vec<[f64; 3]>,
+    /// The pair virial as LAMMPS tallies it: `Σ_pairs f_pair r_ij ⊗ r_ij` (diagonal), with
+    /// `f_pair` the central part (pressure and Π; the laminar viscosity left out).
+    pub virial: DVec3,
 }
 
 /// Which viscosity a Lucy-kernel (`meso`) style uses.
@@ -138,6 +141,7 @@ pub fn meso_sums(
     let mut out = Sums {
         rates: vec![Rates::default(); n],
         size: vec![[0.0; 3]; n],
+        virial: DVec3::ZERO,
     };
     for i in 0..n {
         for j in i + 1..n {
@@ -166,11 +170,13 @@ pub fn meso_sums(
                         0.0
                     };
                     let s = mm * (pi + pj + big_pi);
+                    out.virial += (-s * fk) * rij * rij;
                     (-s * grad, 0.5 * s * vij.dot(grad))
                 }
                 Viscosity::Morris => {
                     let k = mm * 2.0 * coef / (a.rho * b.rho) * fk;
                     let s = mm * (pi + pj);
+                    out.virial += (-s * fk) * rij * rij;
                     (
                         -s * grad + k * vij,
                         0.5 * s * vij.dot(grad) - 0.5 * k * vij.length_squared(),
@@ -211,6 +217,7 @@ pub fn conduction_sums(
     let mut out = Sums {
         rates: vec![Rates::default(); n],
         size: vec![[0.0; 3]; n],
+        virial: DVec3::ZERO,
     };
     for i in 0..n {
         for j in i + 1..n {

@@ -256,6 +256,7 @@ fn phasechange_clamp_can_drive_heat_from_cold_to_hot() {
     let mut want = Sums {
         rates: vec![Rates::default(); 2],
         size: vec![[0.0; 3]; 2],
+        virial: DVec3::ZERO,
     };
     want.rates[0].de = vapour.m * delta;
     want.rates[1].de = -liquid.m * delta;

@@ -111,6 +111,74 @@ fn tait_styles_match_hand_sums() {
     }
 }
 
+/// Hooks that ask for the pair virial at every force evaluation.
+struct WantVirial;
+
+impl Hooks for WantVirial {
+    fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
+        Err("no fields".into())
+    }
+    fn virial_due(&mut self, _: u64) -> bool {
+        true
+    }
+}
+
+/// The pair virial LAMMPS's SPH styles tally, `W = Σ_pairs f_pair r_ij ⊗ r_ij` (diagonal)
+/// with `f_pair = −m_i m_j (P_i/ρ_i² + P_j/ρ_j² + Π_ij) F` (taitwater) or without Π and
+/// without the laminar viscosity (morris), against the hand sums on the four-particle
+/// configuration, 2-D and 3-D, to 1e−12 relative per component (module note). Asked for
+/// or not, the run's forces are the same bits.
+#[test]
+fn tait_styles_virial_matches_hand_sums() {
+    for kind in [StyleKind::TaitWater, StyleKind::TaitWaterMorris] {
+        for dim in [2, 3] {
+            let parts = tait_config(dim);
+            let states = tait_states(&parts);
+            let want = meso_sums(
+                dim,
+                f64::INFINITY,
+                &parts,
+                &states,
+                &tait_pair,
+                viscosity_of(kind),
+            );
+            let mut sim = simulation(
+                dim,
+                1.0,
+                2,
+                &parts,
+                tait_field(dim, kind, 1.0),
+                Some(&TAIT_MASSES),
+            );
+            sim.run(0, &mut WantVirial).unwrap();
+            let (step, got) = sim.virial().expect("asked for");
+            assert_eq!(step, 0);
+            for a in 0..dim {
+                assert!(want.virial[a] != 0.0);
+                assert!(
+                    within(got[a], want.virial[a], want.virial[a].abs()),
+                    "{} {dim}-D W[{a}]: {} against {}",
+                    kind.name(),
+                    got[a],
+                    want.virial[a]
+                );
+            }
+            let with = sim.particles.f.clone();
+            let mut plain = simulation(
+                dim,
+                1.0,
+                2,
+                &parts,
+                tait_field(dim, kind, 1.0),
+                Some(&TAIT_MASSES),
+            );
+            plain.run(0, &mut NoHooks).unwrap();
+            assert!(plain.virial().is_none());
+            assert_eq!(plain.particles.f, with);
+        }
+    }
+}
+
 /// Per-type EOS parameters belong to type I of a `pair_coeff I J` line, and the last line
 /// naming a type as I wins (reference-physics.md §3, common rules; `ForceField::set_coeff`):
 /// lines (1,1) ρ₀ = 1000, c₀ = 10, (2,2) ρ₀ = 900, c₀ = 14, then (1,2) ρ₀ = 1050, c₀ = 20 →

@@ -24,6 +24,8 @@ pub struct Data<'a> {
     pub type_mass: &'a [Option<f64>],
     /// atom_style meso.
     pub per_type_mass: bool,
+    /// The pair virial (diagonal) of this step's forces, when they summed it.
+    pub virial: Option<sph::DVec3>,
 }
 
 impl<'a> Data<'a> {
@@ -39,6 +41,7 @@ impl<'a> Data<'a> {
             fixes: &s.fixes,
             type_mass: &s.type_mass,
             per_type_mass: s.per_type_mass,
+            virial: s.virial().filter(|v| v.0 == s.step).map(|v| v.1),
         }
     }
 

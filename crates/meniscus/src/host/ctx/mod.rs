@@ -85,9 +85,11 @@ impl<'a> Ctx<'a> {
             | "eangle" | "edihed" | "eimp" => 0.0,
             "etotal" | "enthalpy" => ke,
             "press" => {
-                let dim = d.domain.dim as f64;
-                // kinetic part only: the SPH pair styles tally no virial here
-                2.0 * ke / (dim * vol)
+                // LAMMPS: (N_dof k_B T + W_xx + W_yy [+ W_zz]) / (d V), N_dof k_B T = 2 KE
+                let dim = d.domain.dim;
+                let w = d.virial.unwrap_or_default();
+                let trace = if dim == 2 { w.x + w.y } else { w.x + w.y + w.z };
+                (2.0 * ke + trace) / (dim as f64 * vol)
             }
             "vol" => vol,
             "lx" => l.x,

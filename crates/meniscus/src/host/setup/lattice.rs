@@ -6,7 +6,7 @@ use crate::host::{engine_err, Meniscus, Units};
 use lmp_script::{Command, Interpreter, Result, ScriptError};
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::region::Shape;
-use sph::{DVec3, ParticleInit};
+use sph::{Boundary, DVec3, ParticleInit};
 use std::sync::Arc;
 
 pub(super) fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
@@ -211,11 +211,29 @@ pub(super) fn create_atoms(
                 "create_atoms: no lattice is defined (use the lattice command first)",
             )
         })?;
-        // LAMMPS creates lattice points with lo ≤ x < hi on every axis (periodic axes
-        // shave the upper face off; fixed and shrink-wrapped ones do not extend it), so a
-        // point exactly on the upper face is not created: the reference's heatconduction
-        // box 0..1 with spacing 0.01 holds 100 columns, not 101.
-        points = lat.points(dom.lo, dom.hi, dom.dim, [false; 3]);
+        // LAMMPS's bounds, lo ≤ x < hi per axis: a periodic axis shaves 2·10⁻⁶ of its
+        // length off the upper face (and adds 10⁻⁶ below), so a point on the upper face
+        // is its lower image's; a fixed axis is the box; a shrink-wrapped one reaches
+        // 10⁻⁴ of its length beyond both faces (the margin of the faces at create_box), so
+        // that points on its faces are created: the reference's heatconduction box 0..1
+        // with spacing 0.01 (fixed) holds 100 columns, its shock tube -100..150 with
+        // spacing 1 (shrink-wrapped) 251.
+        let (mut lo, mut hi) = (dom.lo, dom.hi);
+        for a in 0..dom.dim {
+            let len = dom.hi[a] - dom.lo[a];
+            match dom.boundary[a] {
+                Boundary::Periodic => {
+                    lo[a] -= 1e-6 * len;
+                    hi[a] -= 2e-6 * len;
+                }
+                Boundary::Shrink => {
+                    lo[a] -= dom.shrink_margin[a];
+                    hi[a] += dom.shrink_margin[a];
+                }
+                Boundary::Fixed => {}
+            }
+        }
+        points = lat.points(lo, hi, dom.dim, [false; 3]);
         if let Some(r) = &region {
             points.retain(|p| r.contains(*p));
         }

@@ -20,9 +20,11 @@ mod density;
 mod forces;
 mod kernel_block;
 mod schedule;
+mod virial;
 
 pub use density::{density_and_pairs, RowPairs};
 pub use forces::{colour, forces};
+pub use virial::virial;
 
 use crate::interactions::{ForceField, TaitType};
 use crate::kernel::Kernel;
