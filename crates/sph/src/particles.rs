@@ -4,7 +4,6 @@
 //! particles of other ranks later) follow them. Passes read owned and ghost values alike and
 //! write only owned ones; the halo fills ghosts.
 
-use crate::wall_geometry::WallPoint;
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -337,5 +336,41 @@ fn put<T: Copy>(d: &mut Vec<T>, s: &[T]) {
 fn copy<T: Copy>(v: &mut [T], n: usize, src: &[u32]) {
     for (k, &s) in src.iter().enumerate() {
         v[n + k] = v[s as usize];
+    }
+}
+
+/// The wall surface seen from one wall particle (computed by [`crate::wall_geometry`]; the
+/// particles carry it, sorted and copied to ghosts with them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallPoint {
+    /// Unit outward normal of the surface near the particle (zero when there is none).
+    pub normal: DVec3,
+    /// Distance from the particle to the surface along `normal` (the surface point is
+    /// `x + depth · normal`); NaN for a particle that is not a surface particle, or not a wall.
+    pub depth: f64,
+    /// Mean curvature `κ = tr C/(d − 1)` of the surface there, written as the height
+    /// `z = ½ κ |t|²` above its tangent plane at a lateral offset t (negative for a convex
+    /// wall, such as a cylinder seen from outside: −1/R_c).
+    pub curvature: f64,
+}
+
+impl WallPoint {
+    /// No geometry: not a wall, or not in the wall's outermost layer.
+    pub const NONE: WallPoint = WallPoint {
+        normal: DVec3::ZERO,
+        depth: f64::NAN,
+        curvature: 0.0,
+    };
+
+    /// Whether the particle is a surface particle with a normal and a depth.
+    #[inline]
+    pub fn is_surface(&self) -> bool {
+        !self.depth.is_nan()
+    }
+}
+
+impl Default for WallPoint {
+    fn default() -> Self {
+        Self::NONE
     }
 }

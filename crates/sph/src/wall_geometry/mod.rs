@@ -51,6 +51,7 @@
 use crate::domain::Domain;
 use crate::kernel::{Kernel, KernelFn};
 use crate::neighbors::CellGrid;
+pub use crate::particles::WallPoint;
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -59,41 +60,6 @@ use rayon::prelude::*;
 pub const LEVEL_SUPPORT: f64 = 1.5;
 /// Radius of the normal averaging and of the quadric fit, in units of `h`.
 pub const FIT_SUPPORT: f64 = 2.0;
-
-/// The wall surface seen from one wall particle.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WallPoint {
-    /// Unit outward normal of the surface near the particle (zero when there is none).
-    pub normal: DVec3,
-    /// Distance from the particle to the surface along `normal` (the surface point is
-    /// `x + depth · normal`); NaN for a particle that is not a surface particle, or not a wall.
-    pub depth: f64,
-    /// Mean curvature `κ = tr C/(d − 1)` of the surface there, written as the height
-    /// `z = ½ κ |t|²` above its tangent plane at a lateral offset t (negative for a convex
-    /// wall, such as a cylinder seen from outside: −1/R_c).
-    pub curvature: f64,
-}
-
-impl WallPoint {
-    /// No geometry: not a wall, or not in the wall's outermost layer.
-    pub const NONE: WallPoint = WallPoint {
-        normal: DVec3::ZERO,
-        depth: f64::NAN,
-        curvature: 0.0,
-    };
-
-    /// Whether the particle is a surface particle with a normal and a depth.
-    #[inline]
-    pub fn is_surface(&self) -> bool {
-        !self.depth.is_nan()
-    }
-}
-
-impl Default for WallPoint {
-    fn default() -> Self {
-        Self::NONE
-    }
-}
 
 /// The geometry of every particle (owned, with the box's periodic images taken into account)
 /// of the walls `label[i] > 0` (particles with the same label form one wall; `h[label]` is
