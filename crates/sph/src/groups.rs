@@ -2,6 +2,9 @@
 
 use crate::error::{Result, SphError};
 
+/// The masks are `u32`: one bit per group.
+const MAX_GROUPS: usize = u32::BITS as usize;
+
 /// Up to 32 named groups; group `all` is bit 0 and always exists.
 #[derive(Clone, Debug)]
 pub struct Groups {
@@ -31,10 +34,11 @@ impl Groups {
             self.names[k] = name.to_string();
             return Ok(1 << k);
         }
-        if self.names.len() >= 32 {
-            return Err(SphError::Setup(format!(
-                "cannot create group '{name}': 32 groups exist already"
-            )));
+        if self.names.len() >= MAX_GROUPS {
+            return Err(SphError::TooManyGroups {
+                name: name.to_string(),
+                max: MAX_GROUPS,
+            });
         }
         self.names.push(name.to_string());
         Ok(1 << (self.names.len() - 1))
@@ -43,13 +47,15 @@ impl Groups {
     /// Deletes group `name` (not `all`); returns its former mask.
     pub fn delete(&mut self, name: &str) -> Result<u32> {
         if name == "all" {
-            return Err(SphError::Setup("cannot delete group 'all'".into()));
+            return Err(SphError::DeleteGroupAll);
         }
-        let k = self
-            .names
-            .iter()
-            .position(|n| n == name)
-            .ok_or_else(|| SphError::Setup(format!("group '{name}' does not exist")))?;
+        let k =
+            self.names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| SphError::UnknownGroup {
+                    name: name.to_string(),
+                })?;
         self.names[k].clear();
         Ok(1 << k)
     }

@@ -108,7 +108,10 @@ fn bad_mass_and_density_are_reported_with_the_particle() {
     sim.particles.rho[4] = 0.0;
     let id = sim.particles.id[4];
     match sim.run(1, &mut NoHooks) {
-        Err(SphError::Setup(m)) => assert!(m.contains(&format!("particle {id} ")), "{m}"),
+        Err(e @ SphError::BadDensity { id: i, rho, .. }) => {
+            assert_eq!((i, rho), (id, 0.0));
+            assert!(e.to_string().contains(&format!("particle {id} ")), "{e}");
+        }
         other => panic!("expected a density error, got {other:?}"),
     }
     assert!(matches!(

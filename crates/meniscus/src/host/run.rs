@@ -264,6 +264,12 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
                     return Ok(());
                 }
             }
+            if m.sim.is_none() && left > 0 {
+                return Err(ScriptError::at(
+                    cmd.loc(),
+                    "run every: the commands between the chunks deleted the simulation box (clear)",
+                ));
+            }
         }
         if left == 0 || o.every.is_none() {
             break;
@@ -281,7 +287,7 @@ fn run_chunk(
     post: bool,
 ) -> Result<()> {
     let Meniscus { sim, st } = m;
-    let sim = sim.as_mut().expect("checked by the caller");
+    let sim = super::need_sim(sim, cmd)?;
     let mut dumps = std::mem::take(&mut st.dumps);
     let mut hfixes = std::mem::take(&mut st.hfixes);
     st.run_start_step = sim.step;

@@ -91,6 +91,10 @@ fn pool(threads: usize) -> Result<rayon::ThreadPool, String> {
 }
 
 fn build(a: &Args) -> Result<Simulation, String> {
+    // the cases' spacing is 1/nx
+    if a.nx == 0 {
+        return Err("--nx must be at least 1".into());
+    }
     match a.case.as_str() {
         "contact-angle" => Ok(cases::contact_angle(a.nx)),
         "square-to-sphere" => Ok(cases::square_to_sphere(a.nx, 3)),

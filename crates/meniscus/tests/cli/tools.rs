@@ -372,6 +372,9 @@ fn bench_prints_throughput_and_split() {
     let (code, _, err) = meniscus(&run.dir, &["bench", "nope"]);
     assert_eq!(code, 1);
     assert!(err.contains("unknown case 'nope'"), "{err}");
+    let (code, _, err) = meniscus(&run.dir, &["bench", "--nx", "0"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--nx must be at least 1"), "{err}");
 }
 
 /// `bench --scaling`: the three arms of every round and the two medians, and a clear error

@@ -74,9 +74,11 @@ impl ForceField {
             });
         }
         if g == d || g == w || d == w {
-            return Err(SphError::Setup(format!(
-                "sph/contactangle needs three different types (phase {d}, wall {w}, against {g})"
-            )));
+            return Err(SphError::ContactAngleTypes {
+                phase: d,
+                wall: w,
+                against: g,
+            });
         }
         self.contact_angles.retain(|c| !(c.0 == d && c.1 == w));
         self.contact_angles.push((d, w, theta, g));

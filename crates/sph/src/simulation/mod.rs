@@ -232,16 +232,15 @@ impl Simulation {
             });
         }
         if ntypes == 0 {
-            return Err(SphError::Setup(
-                "the box needs at least one atom type".into(),
-            ));
+            return Err(SphError::NoTypes);
         }
         for a in 0..domain.dim {
             if domain.hi[a].partial_cmp(&domain.lo[a]) != Some(std::cmp::Ordering::Greater) {
-                return Err(SphError::Setup(format!(
-                    "box axis {a} has lo {} ≥ hi {}",
-                    domain.lo[a], domain.hi[a]
-                )));
+                return Err(SphError::EmptyBoxAxis {
+                    axis: a,
+                    lo: domain.lo[a],
+                    hi: domain.hi[a],
+                });
             }
         }
         Ok(Self {
@@ -364,11 +363,7 @@ impl Simulation {
                 let k = self.particles.kind[i];
                 match self.type_mass[k as usize] {
                     Some(m) => self.particles.mass[i] = m,
-                    None => {
-                        return Err(SphError::Setup(format!(
-                            "no mass set for type {k} (atom_style meso takes masses per type: `mass {k} VALUE`)"
-                        )))
-                    }
+                    None => return Err(SphError::MissingTypeMass { kind: k }),
                 }
             }
         }
@@ -384,10 +379,11 @@ impl Simulation {
             }
             if let Some(ff) = ff {
                 if ff.needs_density(p.kind[i]) && !(p.rho[i] > 0.0 && p.rho[i].is_finite()) {
-                    return Err(SphError::Setup(format!(
-                        "particle {} (type {}) has density {}: its pair styles divide by ρ (`set ... meso_rho VALUE`)",
-                        p.id[i], p.kind[i], p.rho[i]
-                    )));
+                    return Err(SphError::BadDensity {
+                        id: p.id[i],
+                        kind: p.kind[i],
+                        rho: p.rho[i],
+                    });
                 }
             }
         }
