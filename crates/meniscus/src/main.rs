@@ -16,6 +16,7 @@ mod cli;
 mod commands;
 mod host;
 mod tools;
+mod warm;
 
 use cli::Cli;
 use lmp_script::{Exit, Interpreter, Output};

@@ -3,7 +3,7 @@
 //! `cargo run --release -p research --example contact_balance -- [key=value ...]` with the
 //! droplet keys of `wetting_scan` (`nx=60 t=1 theta=160 r=0.3 start=cap c=auto samples=20`,
 //! or `gd= gw= dw=` for the pair tensions; `form=particleband` for each particle's own band
-//! weight in the contact-line force, the model up to session 7).
+//! weight in the contact-line force, the earlier model).
 //!
 //! Law. Take the fluid right of the droplet's axis: its boundary is the axis, the periodic
 //! seam (gas only) and the walls, which push only along their normal. In the continuum its
@@ -174,7 +174,7 @@ fn main() {
     let start_angle = common::start_angle(&kv, young, "cap");
     let radius = num("r", 0.1875);
     let c0 = common::sound_speed(&kv, nx, wall, young);
-    // `form=particleband`: each particle's own band weight (the model up to session 7)
+    // `form=particleband`: each particle's own band weight (the earlier model)
     let form = match kv.get("form").map(String::as_str) {
         None | Some("corr") => StressForm::CORRECTED,
         Some("particleband") => StressForm {

@@ -8,7 +8,7 @@
 //! everything but the held wall density / the nearest-particle wall rule; or the corrected
 //! stress with the wall pushing with the fluid's own pressure,
 //! `StressForm::mirror_wall_pressure`; or with each particle's own band weight in the
-//! contact-line force, `StressForm::pair_band` false, the model up to session 7), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
+//! contact-line force, `StressForm::pair_band` false, the earlier model), `g=0` (gravity), `c=10` (sound speed; `c=auto`:
 //! Morris's condition on the Laplace pressure of the equilibrium cap, density within
 //! `delta=0.01`, and `research::interface_sound_speed` at this spacing, never below 10),
 //! `r=0.1875`, `samples=20`, `pbg=P|auto` (the pressure at ρ₀,

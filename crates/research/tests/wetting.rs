@@ -360,7 +360,7 @@ fn bond_number_one_drop_has_the_young_laplace_shape() {
 /// equilibrium shape is at rest, u = 0, so every speed is an error; measured as the capillary
 /// number Ca = η u_max/α_gd of the mean over the second half of the per-sample largest fluid
 /// speed (10 samples of t ∈ [0.3, 0.6]). Case 2 (Young 60°) from a cap at 60°, nx = 40, c = 10:
-/// with each particle's own band weight (the model up to session 7) Ca = 1.14e-2 (58.97°);
+/// with each particle's own band weight (the earlier model) Ca = 1.14e-2 (58.97°);
 /// with the pair-averaged weight (the default) 8.49e-3 (59.02°); with that and the largest
 /// background pressure the time step allows (`stable_background_pressure`: 614) 6.93e-3
 /// (61.75°). The bounds (the default at most 0.85 of the old weight's, measured 0.745; the

@@ -27,7 +27,6 @@ pub mod region;
 mod simulation;
 pub mod timestep;
 pub mod wall_geometry;
-pub mod warm;
 
 pub use domain::{Boundary, Domain};
 pub use error::{Result, SphError};

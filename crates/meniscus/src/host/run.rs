@@ -346,7 +346,7 @@ fn chunk_loop(
     let mut last_thermo = sim.step;
     let mut out_time = 0.0;
     // the pool's other workers poll for work between the step's parallel loops
-    let warm = sph::warm::WarmPool::new();
+    let warm = crate::warm::WarmPool::new();
     for k in 0..n {
         warm.arm();
         {

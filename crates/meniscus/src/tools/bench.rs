@@ -2,6 +2,7 @@
 //! neighbours per particle, threads and the time split; with `--scaling`, the thread scaling
 //! and the machine's own ceiling measured side by side in one process.
 
+use crate::warm::WarmRun;
 use sph::{NoHooks, Simulation};
 use std::time::Instant;
 
@@ -50,10 +51,11 @@ pub fn run(a: Args) -> Result<(), String> {
     let pool = pool(threads)?;
     pool.install(|| {
         let mut sim = build(&a)?;
-        sim.run(10, &mut NoHooks).map_err(|e| e.to_string())?;
+        sim.run(10, &mut WarmRun::new()).map_err(|e| e.to_string())?;
         let (t0, r0) = (sim.timings, sim.rebuilds);
         let start = Instant::now();
-        sim.run(a.steps, &mut NoHooks).map_err(|e| e.to_string())?;
+        sim.run(a.steps, &mut WarmRun::new())
+            .map_err(|e| e.to_string())?;
         let wall = start.elapsed().as_secs_f64();
         let n = sim.particles.n_local();
         let t = sim.timings;
@@ -107,7 +109,7 @@ fn build(a: &Args) -> Result<Simulation, String> {
 /// Steps `sim` `n` times on `pool` (after its set-up) and returns the wall time.
 fn slice(pool: &rayon::ThreadPool, sim: &mut Simulation, n: u64) -> Result<f64, String> {
     pool.install(|| {
-        let warm = sph::warm::WarmPool::new();
+        let warm = crate::warm::WarmPool::new();
         let t = Instant::now();
         for _ in 0..n {
             warm.arm();

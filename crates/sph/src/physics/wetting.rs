@@ -50,7 +50,7 @@
 //!    `∫|∇C| = 1`, so both sides together carry the full jump, spread over the interface
 //!    layer within h of the wall (not concentrated in the first particle row).
 //!
-//!    With [`StressForm::pair_band`] (the default) the band weight belongs to the pair, not
+//!    With `StressForm::pair_band` (the default) the band weight belongs to the pair, not
 //!    to the particle: `χ_i g_ib` becomes `Σ_{j ∈ b} ½(χ_i + χ_j)(σ_i/σ_j²)(−F_ij) r_ij`,
 //!    divided by the lattice normalisation κ of [`pair_band_normalisation`]. A cross-phase
 //!    pair then weighs the same from both of its particles, so the two sides of the interface
@@ -61,7 +61,7 @@
 //! 3. *Density.* Wall particles keep their type's ρ₀ instead of the kernel sum (through which
 //!    every disturbance of the fluid next to the wall became a wall pressure gradient, i.e.
 //!    a force along the wall).
-//! 4. *Pressure* (optional, [`StressForm::mirror_wall_pressure`]): in the pressure term of
+//! 4. *Pressure* (optional, `StressForm::mirror_wall_pressure`): in the pressure term of
 //!    a fluid–wall pair the wall pushes with the fluid particle's own pressure, `p̃_ij := p_i`
 //!    (a mirror image of the fluid), instead of the density-weighted mean with its own, the
 //!    ambient p(ρ₀) when ρ₀ is held. It removes the 3-D bias towards wetting at the lecture's
@@ -70,11 +70,14 @@
 //! The wall normal `n_w` and the distance d come from the wall's geometry, computed once per
 //! run from its particles ([`crate::wall_geometry`]: the level ½ of the wall's volume
 //! fraction, smoothed over 2h), so that they are right for walls of any particle arrangement
-//! (walls cut from a lattice at an angle, curved walls); [`StressForm::wall_geometry`] false
+//! (walls cut from a lattice at an angle, curved walls); `StressForm::wall_geometry` false
 //! takes them from the nearest wall particles instead (right for rows parallel to the surface).
 //!
-//! The first three are switched together by [`StressForm::rigid_walls`] / `hold_wall_density`;
-//! the fourth by `mirror_wall_pressure`.
+//! The first three are switched together by `StressForm::rigid_walls` / `hold_wall_density`;
+//! the fourth by `mirror_wall_pressure`. These switches are research-only: public with the
+//! crate feature `ablation` (which the research crate enables for its scans), private in the
+//! engine's own build, whose users choose between [`StressForm::CORRECTED`] and
+//! [`StressForm::REFERENCE`] by the style's name.
 //!
 //! # The contact angle as an input (`sph/contactangle`)
 //!
@@ -87,49 +90,67 @@ pub use super::contactangle::{wall_tensions, young_angle_deg};
 use super::surfacetension::Sym3;
 use glam::DVec3;
 
-/// How `sph/surfacetension` builds the stress of a particle from its neighbours' colours.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StressForm {
-    /// One stress per interface, summed (true), or the stress of the single α-weighted
-    /// colour gradient (false, the reference).
-    pub per_interface: bool,
-    /// Isotropic part `|g| I` (true: `|g|(I − nn)`, purely tangential) or `|g| I/d` (false,
-    /// the reference).
-    pub full_isotropic: bool,
-    /// Rigid walls (types held by `fix setforce 0 0 0`) are not a phase of the stress: normal
-    /// reaction of the continued fluid stress and the contact-line force of the wall-tension
-    /// jump (module doc) (true), or walls are an ordinary phase (false, the reference).
-    /// Needs `per_interface`.
-    pub rigid_walls: bool,
-    /// Rigid walls keep the reference density ρ₀ of their type instead of the kernel sum
-    /// (which picks up every disturbance of the fluid next to them and turns it, through the
-    /// wall's pressure, into a force along the wall) (true), or are summed like a fluid
-    /// (false, the reference).
-    pub hold_wall_density: bool,
-    /// With `rigid_walls`: the wall normal and the distance from the wall surface come from
-    /// the wall's geometry, computed from its particles at set-up ([`crate::wall_geometry`];
-    /// right for any arrangement of the wall particles) (true), or from the nearest wall
-    /// particles (the unit wall colour gradient, the nearest particle along it less half a
-    /// spacing; right for particle rows parallel to the surface) (false).
-    pub wall_geometry: bool,
-    /// With `rigid_walls`: in the pressure term of a fluid–wall pair the inter-particle
-    /// pressure is the fluid particle's own, `p̃ = p_i`, as if the wall were the fluid's mirror
-    /// image, so that the wall holds up whatever pressure the fluid has next to it (true);
-    /// or the density-weighted mean `(ρ_w p_i + ρ_i p_w)/(ρ_i + ρ_w)` with the wall's own
-    /// pressure, the ambient p(ρ₀) when ρ₀ is held (false, the default and the reference).
-    /// With the wall's own pressure a droplet's base, at p(ρ₀) plus the Laplace pressure, is
-    /// held up by about half of the latter; in 3-D (twice the 2-D Laplace pressure) that sets
-    /// every angle 2–5° below Young at c = 10, which the mirror removes; in 2-D the two agree
-    /// within about 1° at nx ≥ 60, but the mirror misses a Bond-number-1 drop by 6° at nx = 40,
-    /// c = 25, so it is not the default (docs/wetting.md §5.4).
-    pub mirror_wall_pressure: bool,
-    /// With `rigid_walls`: the contact-line force's band weight χ of a cross-phase pair is
-    /// the mean of its two particles' weights, `½(χ_i + χ_j)` (module doc), so that both sides
-    /// of a fluid interface carry half of the force (true, the default); or each particle's
-    /// own `χ_i` (false, the model up to session 7), with which the phase in the acute wedge
-    /// carries 60 % of it.
-    pub pair_band: bool,
+/// Declares [`StressForm`] with its switches' visibility: public only for the research
+/// crate's ablation studies (feature `ablation`), so that the engine's own API offers just
+/// the two named forms.
+macro_rules! stress_form {
+    ($vis:vis) => {
+        /// How `sph/surfacetension` builds the stress of a particle from its neighbours' colours:
+        /// [`StressForm::CORRECTED`] (`sph/surfacetension`, the default) or
+        /// [`StressForm::REFERENCE`] (`sph/surfacetension/reference`). Its switches, which take the
+        /// corrected model apart one defect at a time, are research-only: they are public with the
+        /// crate feature `ablation` (docs/wetting.md), private otherwise.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct StressForm {
+            /// One stress per interface, summed (true), or the stress of the single α-weighted
+            /// colour gradient (false, the reference).
+            $vis per_interface: bool,
+            /// Isotropic part `|g| I` (true: `|g|(I − nn)`, purely tangential) or `|g| I/d` (false,
+            /// the reference).
+            $vis full_isotropic: bool,
+            /// Rigid walls (types held by `fix setforce 0 0 0`) are not a phase of the stress:
+            /// normal reaction of the continued fluid stress and the contact-line force of the
+            /// wall-tension jump (module doc) (true), or walls are an ordinary phase (false, the
+            /// reference). Needs `per_interface`.
+            $vis rigid_walls: bool,
+            /// Rigid walls keep the reference density ρ₀ of their type instead of the kernel sum
+            /// (which picks up every disturbance of the fluid next to them and turns it, through
+            /// the wall's pressure, into a force along the wall) (true), or are summed like a fluid
+            /// (false, the reference).
+            $vis hold_wall_density: bool,
+            /// With `rigid_walls`: the wall normal and the distance from the wall surface come from
+            /// the wall's geometry, computed from its particles at set-up
+            /// ([`crate::wall_geometry`]; right for any arrangement of the wall particles) (true),
+            /// or from the nearest wall particles (the unit wall colour gradient, the nearest
+            /// particle along it less half a spacing; right for particle rows parallel to the
+            /// surface) (false).
+            $vis wall_geometry: bool,
+            /// With `rigid_walls`: in the pressure term of a fluid–wall pair the inter-particle
+            /// pressure is the fluid particle's own, `p̃ = p_i`, as if the wall were the fluid's
+            /// mirror image, so that the wall holds up whatever pressure the fluid has next to it
+            /// (true); or the density-weighted mean `(ρ_w p_i + ρ_i p_w)/(ρ_i + ρ_w)` with the
+            /// wall's own pressure, the ambient p(ρ₀) when ρ₀ is held (false, the default and the
+            /// reference). With the wall's own pressure a droplet's base, at p(ρ₀) plus the Laplace
+            /// pressure, is held up by about half of the latter; in 3-D (twice the 2-D Laplace
+            /// pressure) that sets every angle 2–5° below Young at c = 10, which the mirror
+            /// removes; in 2-D the two agree within about 1° at nx ≥ 60, but the mirror misses a
+            /// Bond-number-1 drop by 6° at nx = 40, c = 25, so it is not the default
+            /// (docs/wetting.md §5.4).
+            $vis mirror_wall_pressure: bool,
+            /// With `rigid_walls`: the contact-line force's band weight χ of a cross-phase pair is
+            /// the mean of its two particles' weights, `½(χ_i + χ_j)` (module doc), so that both
+            /// sides of a fluid interface carry half of the force (true, the default); or each
+            /// particle's own `χ_i` (false, the earlier model), with which the phase in the acute
+            /// wedge carries 60 % of it.
+            $vis pair_band: bool,
+        }
+    };
 }
+
+#[cfg(feature = "ablation")]
+stress_form!(pub);
+#[cfg(not(feature = "ablation"))]
+stress_form!(pub(crate));
 
 impl StressForm {
     /// The reference's stress `|c|(I/d − nn)` of the summed colour gradient, walls as a phase.
@@ -154,7 +175,7 @@ impl StressForm {
     };
 }
 
-/// The normalisation κ of the pair-averaged band weight ([`StressForm::pair_band`]) for the
+/// The normalisation κ of the pair-averaged band weight (`StressForm::pair_band`) for the
 /// colour kernel `kernel` of cutoff `h` and a wall of spacing `s`: the ratio of the
 /// contact-line force with the weight `½(χ_i + χ_j)` per cross-phase pair to the force with
 /// each particle's own `χ_i`, which integrates to the wall-tension jump exactly (`∫χ dd = D/2`).

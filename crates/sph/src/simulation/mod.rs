@@ -464,7 +464,9 @@ impl Simulation {
     }
 
     /// `run N`: set-up, then `n` steps, calling the hooks; stops early on [`Control::Stop`].
-    /// Returns the number of steps taken.
+    /// Returns the number of steps taken. Work between the steps that is the caller's (such
+    /// as keeping a thread pool's workers awake) goes in [`Hooks::setup_done`] and
+    /// [`Hooks::end_of_step`], which run before the first step and before each next one.
     pub fn run(&mut self, n: u64, hooks: &mut dyn Hooks) -> Result<u64> {
         self.setup(hooks)?;
         let t = Instant::now();
@@ -473,9 +475,7 @@ impl Simulation {
         if c == Control::Stop {
             return Ok(0);
         }
-        let warm = crate::warm::WarmPool::new();
         for k in 0..n {
-            warm.arm();
             self.step(hooks)?;
             let t = Instant::now();
             let c = hooks.end_of_step(self)?;

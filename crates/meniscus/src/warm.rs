@@ -10,6 +10,9 @@
 //! workers do not sleep in between, as an OpenMP runtime's active wait policy does. Which
 //! thread runs which piece of work changes no result (the passes' sums have a fixed order),
 //! so the results stay independent of the thread count.
+//!
+//! It belongs with the thread set-up of the program, not with the engine: how long a wake-up
+//! takes is a property of the machine, and the engine's results do not depend on it.
 
 use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -84,6 +87,42 @@ impl WarmPool {
                 live.fetch_sub(1, Ordering::AcqRel);
             });
         }
+    }
+}
+
+/// Hooks for [`sph::Simulation::run`] without a host, keeping the pool warm while it steps:
+/// armed when the set-up is done and after each step, that is before every step.
+pub struct WarmRun(WarmPool);
+
+impl WarmRun {
+    /// For runs on the current worker (see [`WarmPool::new`]).
+    pub fn new() -> Self {
+        Self(WarmPool::new())
+    }
+}
+
+impl Default for WarmRun {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl sph::Hooks for WarmRun {
+    fn eval(
+        &mut self,
+        field: sph::FieldId,
+        view: &sph::View,
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        sph::NoHooks.eval(field, view, out)
+    }
+    fn setup_done(&mut self, _: &sph::Simulation) -> sph::Result<sph::Control> {
+        self.0.arm();
+        Ok(sph::Control::Continue)
+    }
+    fn end_of_step(&mut self, _: &sph::Simulation) -> sph::Result<sph::Control> {
+        self.0.arm();
+        Ok(sph::Control::Continue)
     }
 }
 
