@@ -280,6 +280,12 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
                     return Ok(());
                 }
             }
+            if m.sim.is_none() && left > 0 {
+                return Err(ScriptError::at(
+                    cmd.loc(),
+                    "run every: the commands between the chunks deleted the simulation box (clear)",
+                ));
+            }
         }
         if left == 0 || o.every.is_none() {
             break;
@@ -297,7 +303,7 @@ fn run_chunk(
     post: bool,
 ) -> Result<()> {
     let Meniscus { sim, st } = m;
-    let sim = sim.as_mut().expect("checked by the caller");
+    let sim = super::need_sim(sim, cmd)?;
     let mut dumps = std::mem::take(&mut st.dumps);
     let mut hfixes = std::mem::take(&mut st.hfixes);
     st.run_start_step = sim.step;
@@ -360,7 +366,7 @@ fn chunk_loop(
     let mut last_thermo = sim.step;
     let mut out_time = 0.0;
     // the pool's other workers poll for work between the step's parallel loops
-    let warm = sph::warm::WarmPool::new();
+    let warm = crate::warm::WarmPool::new();
     for k in 0..n {
         warm.arm();
         {
