@@ -43,10 +43,6 @@ pub enum SphError {
         /// Its mass.
         mass: f64,
     },
-    /// A set-up error in words only: what `interactions/mod.rs` and `physics/*.rs` still
-    /// return until they use the typed variants below (the next block lists theirs).
-    #[error("{0}")]
-    Setup(String),
     /// `Simulation::new` with no atom type.
     #[error("the box needs at least one atom type")]
     NoTypes,

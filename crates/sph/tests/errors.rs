@@ -58,7 +58,7 @@ fn invalid_parameters_are_typed_errors() {
             1,
             Coeff::SurfaceTension { h: 0.1 }
         ),
-        Err(SphError::Setup(_))
+        Err(SphError::StyleNotListed { .. })
     ));
     // a missing pair for a plain pair_style
     ff.set_coeff(StyleKind::TaitWaterMultiphase, 1, 1, good)

@@ -429,7 +429,6 @@ fn top_level_modules_form_layers() {
 }
 
 #[test]
-#[ignore = "passes::general and passes::surface_stress still name each other"]
 fn pass_modules_form_layers() {
     let g = graph(&["passes"], false);
     assert!(g.contains_key("surface_stress"), "{g:?}");

@@ -101,28 +101,30 @@ impl ForceField {
         }
         for (k, s) in styles.iter().enumerate() {
             if styles[..k].iter().any(|t| t.kind == s.kind) {
-                return Err(SphError::Setup(format!(
-                    "pair style {} is listed twice on the pair_style line",
-                    s.kind.name()
-                )));
+                return Err(SphError::DuplicateStyle {
+                    style: s.kind.name(),
+                });
             }
         }
         let has = |k: StyleKind| styles.iter().any(|s| s.kind == k);
         if has(StyleKind::SurfaceTension) && has(StyleKind::SurfaceTensionReference) {
-            return Err(SphError::Setup(
-                "sph/surfacetension and sph/surfacetension/reference cannot be combined".into(),
-            ));
+            return Err(SphError::ExclusiveStyles {
+                first: StyleKind::SurfaceTension.name(),
+                second: StyleKind::SurfaceTensionReference.name(),
+            });
         }
         if has(StyleKind::RhoSum) && has(StyleKind::RhoSumMultiphase) {
-            return Err(SphError::Setup(
-                "sph/rhosum and sph/rhosum/multiphase cannot be combined".into(),
-            ));
+            return Err(SphError::ExclusiveStyles {
+                first: StyleKind::RhoSum.name(),
+                second: StyleKind::RhoSumMultiphase.name(),
+            });
         }
         if has(StyleKind::SurfaceTension) && ntypes >= crate::physics::wetting::MAX_TYPES {
-            return Err(SphError::Setup(format!(
-                "sph/surfacetension supports at most {} atom types (the box has {ntypes})",
-                crate::physics::wetting::MAX_TYPES - 1
-            )));
+            return Err(SphError::TooManyTypes {
+                style: StyleKind::SurfaceTension.name(),
+                max: crate::physics::wetting::MAX_TYPES - 1,
+                ntypes,
+            });
         }
         let nt1 = ntypes + 1;
         Ok(Self {
@@ -193,16 +195,13 @@ impl ForceField {
                 });
             }
         }
-        let s = self
-            .styles
-            .iter()
-            .position(|e| e.kind == style)
-            .ok_or_else(|| {
-                SphError::Setup(format!(
-                    "pair_coeff names style {} which is not on the pair_style line",
-                    style.name()
-                ))
-            })?;
+        let s =
+            self.styles
+                .iter()
+                .position(|e| e.kind == style)
+                .ok_or(SphError::StyleNotListed {
+                    style: style.name(),
+                })?;
         physics::validate(style, &c, i, j)?;
         if let Coeff::ContactAngle { theta, against } = c {
             return self.set_contact_angle(s, i, j, theta, against);
@@ -212,15 +211,18 @@ impl ForceField {
         } = c
         {
             if i == j {
-                return Err(SphError::Setup(format!(
-                    "sph/heatconduction/phasechange: a clamp needs two different types (got {i} {j})"
-                )));
+                return Err(SphError::ClampLikePair {
+                    style: StyleKind::HeatConductionPhaseChange.name(),
+                    i,
+                    j,
+                });
             }
             if cl.kind != i && cl.kind != j {
-                return Err(SphError::Setup(format!(
-                    "clamped type {} is neither {} nor {}",
-                    cl.kind, i, j
-                )));
+                return Err(SphError::ClampTypeNotInPair {
+                    kind: cl.kind,
+                    i,
+                    j,
+                });
             }
         }
         let nt1 = self.ntypes + 1;

@@ -111,10 +111,10 @@ pub(crate) fn validate(kind: StyleKind, c: &Coeff, i: u32, j: u32) -> Result<()>
 }
 
 fn foreign(st: &Style, c: &Coeff) -> SphError {
-    SphError::Setup(format!(
-        "coefficients {c:?} do not belong to pair style {}",
-        st.name
-    ))
+    SphError::CoeffStyleMismatch {
+        style: st.name,
+        coeffs: format!("{c:?}"),
+    }
 }
 
 /// Builds the typed coefficient of `style` from the numbers of a `pair_coeff` line (in the
@@ -127,13 +127,11 @@ pub(super) fn from_numbers(
 ) -> Result<Coeff> {
     let st = style.style();
     if v.len() != st.coeffs.len() {
-        return Err(SphError::Setup(format!(
-            "pair_coeff for {} takes {} numbers ({}), got {}",
-            st.name,
-            st.coeffs.len(),
-            st.coeffs.join(" "),
-            v.len()
-        )));
+        return Err(SphError::CoeffCount {
+            style: st.name,
+            names: st.coeffs,
+            got: v.len(),
+        });
     }
     let c = (st.parse)(&number_args(v), 0, 0).map_err(into_error)?;
     Ok(match c {
@@ -158,6 +156,6 @@ fn number_args(v: &[f64]) -> Vec<Arg<'static>> {
 pub(crate) fn into_error(e: ArgError) -> SphError {
     match e.invalid {
         Some((name, value, why)) => SphError::InvalidParameter { name, value, why },
-        None => SphError::Setup(e.message),
+        None => SphError::BadCoefficient { message: e.message },
     }
 }
