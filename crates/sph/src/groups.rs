@@ -61,4 +61,14 @@ impl Groups {
             .filter(|n| !n.is_empty())
             .map(|s| s.as_str())
     }
+
+    /// The group names in bit order, empty for a deleted group (for restart files).
+    pub fn slots(&self) -> &[String] {
+        &self.names
+    }
+
+    /// Groups from their slots in bit order, `all` first (from a restart file).
+    pub fn from_slots(names: Vec<String>) -> Self {
+        Groups { names }
+    }
 }

@@ -39,5 +39,6 @@ pub use particles::{ParticleInit, Particles};
 pub use physics::wetting::StressForm;
 pub use physics::{Clamp, Coeff, StyleKind};
 pub use simulation::{
-    Control, Hooks, NeighborSettings, NoHooks, Simulation, Snapshot, Timings, View,
+    Control, FullState, Hooks, NeighborSettings, NoHooks, Resume, Simulation, Snapshot, Timings,
+    View,
 };

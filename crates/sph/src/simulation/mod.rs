@@ -13,6 +13,9 @@ mod constraints;
 mod forces;
 mod integrate;
 mod neighbours;
+mod restart;
+
+pub use restart::{FullState, Resume};
 
 use crate::domain::Domain;
 use crate::error::{Result, SphError};
@@ -186,6 +189,8 @@ pub struct Simulation {
     last_good: Option<Snapshot>,
     next_id: u64,
     ready: bool,
+    /// A restored state's continuation, for the next set-up ([`restart`]).
+    resume: Option<Box<Resume>>,
     /// Whether dρ/dt and de/dt of every owned particle are zero after the last force
     /// evaluation and post-force fixes (the fused passes sum density and leave dρ/dt at 0,
     /// and de/dt at 0 without conduction): the integration then skips ρ and e, whose updates
@@ -271,6 +276,7 @@ impl Simulation {
             last_good: None,
             next_id: 1,
             ready: false,
+            resume: None,
             zero_rates: ZeroRates::default(),
         })
     }
@@ -406,6 +412,11 @@ impl Simulation {
     /// Prepares a run: checks the set-up, sets ṽ = v for `fix meso`, builds lists and ghosts,
     /// evaluates forces once and applies the post-force fixes (LAMMPS `setup`).
     pub fn setup(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
+        if let Some(r) = self.resume.take() {
+            if r.x_built.len() == self.particles.n_local() {
+                return self.resume_setup(*r, hooks);
+            }
+        }
         self.validate()?;
         if let Some(ff) = self.forcefield.as_mut() {
             // wetting: the rigid wall types (interactions::walls)
