@@ -13,9 +13,11 @@
 //! | [`vtu`] | ParaView `.vtu` (raw appended binary) + `.pvd` series | |
 //! | [`plot`] | PNG line plots of time series | [`columns`] (`fix print`, `fix ave/time` files) |
 //! | [`format`](mod@format) | C `%g` / `%e` number formatting | |
+//! | [`atomic`] | any file, crash-safe (temporary file, sync, rename, sync of the directory) | |
 #![warn(missing_docs)]
 
 pub mod animate;
+pub mod atomic;
 pub mod columns;
 pub mod dump_custom;
 pub mod dump_read;
@@ -32,6 +34,7 @@ pub mod xyz;
 pub use animate::{
     animate_dumps, animate_pngs, read_png, render_dump_frame, AnimateOptions, Colouring,
 };
+pub use atomic::write_atomic;
 pub use columns::{read_columns, ColumnTable};
 pub use dump_custom::{format_dump_custom, BoxFormat, DumpCustomOptions, DumpCustomWriter};
 pub use dump_read::{parse_dump, read_dump, DumpFrame, DumpReader, OwnedColumn};
