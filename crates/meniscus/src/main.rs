@@ -127,12 +127,12 @@ fn run_script(cli: Cli) -> i32 {
     let result = match cli.input.as_deref() {
         Some(path) => interp.run_file(path, &mut host),
         None => {
-            let mut text = String::new();
-            if let Err(e) = std::io::stdin().read_to_string(&mut text) {
+            let mut bytes = Vec::new();
+            if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
                 eprintln!("error: cannot read the input script from standard input: {e}");
                 return 1;
             }
-            interp.run_str("<stdin>", &text, &mut host)
+            interp.run_bytes("<stdin>", bytes, &mut host)
         }
     };
     let code = match result {

@@ -10,6 +10,7 @@
 //! | [`dump`] | dump dump_modify undump ([`dcd`] writes the binary DCD format) |
 //! | [`run`] | run: the step loop, progress, summary, blow-up |
 //! | [`data`] | read_data write_data |
+//! | [`restart`] | restart write_restart read_restart |
 //! | [`ctx`] | values for formulas: thermo keywords, computes, atom values, group functions |
 
 pub mod compute;
@@ -19,6 +20,7 @@ pub mod dcd;
 pub mod dump;
 pub mod fixes;
 pub mod pair;
+pub mod restart;
 pub mod run;
 pub mod setup;
 pub mod thermo;
@@ -139,6 +141,17 @@ pub struct State {
     pub progress_lines: bool,
     /// Where a blow-up writes the last good state when no log file is open.
     pub fallback_dir: PathBuf,
+    /// The `pair_style` line and the `pair_coeff` lines since, as words (restart files).
+    pub pair_cmds: Vec<Vec<String>>,
+    /// Every fix's id and the words of its definition, in definition order (restart files).
+    pub fix_cmds: Vec<(String, Vec<String>)>,
+    /// `restart N ...`.
+    pub restart: restart::Settings,
+    /// What the last `read_restart` restored.
+    pub restored: restart::Restored,
+    /// Nothing changed the particles, groups or interactions since the last step (a
+    /// restart file written now continues the run).
+    pub fresh: bool,
 }
 
 impl State {
@@ -166,6 +179,11 @@ impl State {
             progress_bar,
             progress_lines,
             fallback_dir: PathBuf::from("."),
+            pair_cmds: Vec::new(),
+            fix_cmds: Vec::new(),
+            restart: restart::Settings::default(),
+            restored: restart::Restored::default(),
+            fresh: false,
         }
     }
 
@@ -242,8 +260,8 @@ pub fn engine_err(cmd: &Command, e: sph::SphError) -> ScriptError {
     ScriptError::at(cmd.loc(), format!("{}: {e}", cmd.name()))
 }
 
-impl lmp_script::Host for Meniscus {
-    fn execute(&mut self, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
+impl Meniscus {
+    fn dispatch(&mut self, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
         match cmd.name() {
             "units" | "dimension" | "boundary" | "atom_style" | "atom_modify" | "lattice"
             | "region" | "create_box" | "create_atoms" | "mass" | "set" | "group" | "velocity"
@@ -257,6 +275,7 @@ impl lmp_script::Host for Meniscus {
             "dump" | "dump_modify" | "undump" => dump::execute(self, cmd),
             "run" => run::execute(self, interp, cmd),
             "read_data" | "write_data" => data::execute(self, cmd),
+            "restart" | "write_restart" | "read_restart" => restart::execute(self, interp, cmd),
             name => match commands::find(name) {
                 Some(e) if e.support == Support::No => Err(ScriptError::at(
                     cmd.loc(),
@@ -265,6 +284,37 @@ impl lmp_script::Host for Meniscus {
                 _ => Err(cmd.unknown()),
             },
         }
+    }
+
+    /// Keeps the records of pair settings and fix definitions that restart files hold.
+    fn record(&mut self, interp: &mut Interpreter, cmd: &Command) {
+        let words = || cmd.words.iter().map(|w| w.text.clone()).collect::<Vec<_>>();
+        match cmd.name() {
+            "pair_style" if self.st.pair.is_none() => self.st.pair_cmds.clear(),
+            "pair_style" => self.st.pair_cmds = vec![words()],
+            "pair_coeff" => self.st.pair_cmds.push(words()),
+            "unfix" => self.st.fix_cmds.retain(|(id, _)| *id != cmd.words[1].text),
+            "fix" => {
+                let id = cmd.words[1].text.clone();
+                match self.st.fix_cmds.iter_mut().find(|(i, _)| *i == id) {
+                    Some(old) => old.1 = words(),
+                    None => self.st.fix_cmds.push((id, words())),
+                }
+                restart::reattach(self, interp, cmd);
+            }
+            _ => {}
+        }
+    }
+}
+
+impl lmp_script::Host for Meniscus {
+    fn execute(&mut self, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
+        restart::before_command(self, cmd.name());
+        let r = self.dispatch(interp, cmd);
+        if r.is_ok() {
+            self.record(interp, cmd);
+        }
+        r
     }
 
     fn clear(&mut self, _interp: &mut Interpreter) -> Result<()> {

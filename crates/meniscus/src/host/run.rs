@@ -237,6 +237,9 @@ fn output(
             dump::write(d, &mut ctx, interp)?;
         }
     }
+    if !setup {
+        super::restart::after_step(st, sim, hfixes)?;
+    }
     Ok(())
 }
 
@@ -245,6 +248,7 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     let step0 = super::need_sim(&mut m.sim, cmd)?.step;
     let o = parse(cmd, step0)?;
     pair::check(m).map_err(|e| ScriptError::at(cmd.loc(), format!("run: {e}")))?;
+    super::restart::before_run(m);
     let chunk = o.every.as_ref().map_or(o.n.max(1), |(mm, _)| *mm);
     let mut left = o.n;
     let mut first = true;
@@ -254,7 +258,9 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
         } else {
             left
         };
+        m.st.fresh = false;
         run_chunk(m, interp, cmd, this, first || o.pre, o.post)?;
+        m.st.fresh = true;
         left -= this;
         first = false;
         if let Some((_, cmds)) = &o.every {

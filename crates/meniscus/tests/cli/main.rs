@@ -5,5 +5,6 @@ mod commands_doc;
 mod common;
 mod errors;
 mod examples;
+mod restart;
 mod runs;
 mod tools;

@@ -110,12 +110,13 @@ impl Interpreter {
     pub(super) fn cmd_include(&mut self, cmd: &Command, host: &mut dyn Host) -> Result<()> {
         cmd.expect_args(1, 1)?;
         let w = &cmd.words[1];
-        let text = std::fs::read_to_string(&w.text).map_err(|e| {
+        let bytes = std::fs::read(&w.text).map_err(|e| {
             ScriptError::at(
                 &w.loc,
                 format!("include: cannot open file '{}': {e}", w.text),
             )
         })?;
+        let text = super::text::script_text(&w.text, bytes)?;
         self.run_source(Arc::new(Source::new(&w.text, &text)), host)
     }
 
@@ -134,12 +135,13 @@ impl Interpreter {
             ));
         };
         if target.text != "SELF" && target.text != *frame.src.name {
-            let text = std::fs::read_to_string(&target.text).map_err(|e| {
+            let bytes = std::fs::read(&target.text).map_err(|e| {
                 ScriptError::at(
                     &target.loc,
                     format!("jump: cannot open file '{}': {e}", target.text),
                 )
             })?;
+            let text = super::text::script_text(&target.text, bytes)?;
             frame.src = Arc::new(Source::new(&target.text, &text));
         }
         frame.cursor = 0;

@@ -8,6 +8,7 @@ mod host;
 mod print;
 mod run;
 mod shell;
+mod text;
 mod variable;
 
 use std::collections::HashMap;

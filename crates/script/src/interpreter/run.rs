@@ -12,13 +12,21 @@ const MAX_NESTING: usize = 64;
 impl Interpreter {
     /// Run the script file `path` (relative to the working directory).
     pub fn run_file(&mut self, path: &str, host: &mut dyn Host) -> Result<Exit> {
-        let text = std::fs::read_to_string(path)
+        let bytes = std::fs::read(path)
             .map_err(|e| ScriptError::new(format!("cannot open input script '{path}': {e}")))?;
-        self.run_str(path, &text, host)
+        self.run_bytes(path, bytes, host)
+    }
+
+    /// Run a script given as bytes (a file's or standard input's); bytes that are not text
+    /// are an error at their line and column.
+    pub fn run_bytes(&mut self, name: &str, bytes: Vec<u8>, host: &mut dyn Host) -> Result<Exit> {
+        let text = super::text::script_text(name, bytes)?;
+        self.run_str(name, &text, host)
     }
 
     /// Run a whole script given as text; `name` is used as its file name in messages.
     pub fn run_str(&mut self, name: &str, text: &str, host: &mut dyn Host) -> Result<Exit> {
+        super::text::check_nul(name, text)?;
         let r = self.run_source(Arc::new(Source::new(name, text)), host);
         self.out.flush();
         r?;

@@ -58,6 +58,11 @@ pub struct FullState {
 pub struct Resume {
     /// Owned positions at the last list build (the list's reference for staleness).
     pub x_built: Vec<DVec3>,
+    /// The list's row starts ([`crate::neighbors::NeighborList::offsets`]).
+    pub offsets: Vec<u32>,
+    /// The list's rows as they are now: the fused passes reorder each row as the particles
+    /// move (pairs within h first), which sets the order of the sums of the next step.
+    pub rows: Vec<u32>,
     /// dρ/dt are all zero after the last force evaluation (the integration skips ρ).
     pub zero_drho: bool,
     /// de/dt are all zero after the last force evaluation (the integration skips e).
@@ -72,6 +77,8 @@ impl Simulation {
         let (xb, _) = self.nlist.built();
         let resume = (self.ready && xb.len() == n).then(|| Resume {
             x_built: xb.to_vec(),
+            offsets: self.nlist.offsets.clone(),
+            rows: self.nlist.neighbors.clone(),
             zero_drho: self.zero_rates.drho,
             zero_de: self.zero_rates.de,
         });
@@ -148,6 +155,13 @@ impl Simulation {
             self.nlist.rebuild(&self.domain, &self.particles, rc, skin);
         } else {
             self.nlist.rebuild(&self.domain, &self.particles, 0.0, 0.0);
+        }
+        // the same positions give the same rows, in the build's order; the stored rows are
+        // those rows as the passes left them (checked: any mismatch keeps the built rows,
+        // which are as valid, only not in the same order)
+        let nt = self.particles.n_total() as u32;
+        if self.nlist.offsets == r.offsets && r.rows.iter().all(|&j| j < nt) {
+            self.nlist.neighbors = r.rows;
         }
         self.particles.x[..n].copy_from_slice(&now[..n]);
         for f in [Field::Position, Field::MassCv, Field::Wall] {

@@ -39,7 +39,60 @@ pub(super) enum Origin {
     At(f64),
 }
 
+/// Appends a list of lists: their count, then each one's length and values.
+fn put_nested(s: &mut Vec<f64>, v: &[Vec<f64>]) {
+    s.push(v.len() as f64);
+    for x in v {
+        s.push(x.len() as f64);
+        s.extend(x);
+    }
+}
+
+/// Reads what [`put_nested`] wrote from `s[*at..]`.
+fn get_nested(s: &[f64], at: &mut usize) -> Option<Vec<Vec<f64>>> {
+    let n = *s.get(*at)? as usize;
+    *at += 1;
+    let mut out = Vec::new();
+    for _ in 0..n {
+        let m = *s.get(*at)? as usize;
+        let part = s.get(*at + 1..*at + 1 + m)?;
+        out.push(part.to_vec());
+        *at += 1 + m;
+    }
+    Some(out)
+}
+
 impl OutputFix for Spatial {
+    fn state(&self) -> Vec<f64> {
+        let mut s = vec![self.samples as f64, self.tot_samples as f64];
+        put_nested(&mut s, &[self.count.clone(), self.tot_count.clone()]);
+        put_nested(&mut s, &self.sums);
+        put_nested(&mut s, &self.tot_sums);
+        s
+    }
+
+    fn set_state(&mut self, s: &[f64]) -> bool {
+        let mut at = 2;
+        let (Some(counts), Some(sums), Some(tot_sums)) = (
+            get_nested(s, &mut at),
+            get_nested(s, &mut at),
+            get_nested(s, &mut at),
+        ) else {
+            return false;
+        };
+        if s.len() < 2 || at != s.len() || counts.len() != 2 {
+            return false;
+        }
+        let [count, tot_count]: [Vec<f64>; 2] = counts.try_into().expect("two");
+        self.samples = s[0] as u64;
+        self.tot_samples = s[1] as u64;
+        self.count = count;
+        self.tot_count = tot_count;
+        self.sums = sums;
+        self.tot_sums = tot_sums;
+        true
+    }
+
     fn end_of_step(
         &mut self,
         _id: &str,

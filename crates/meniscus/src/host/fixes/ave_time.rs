@@ -32,6 +32,25 @@ pub struct AveTime {
 }
 
 impl OutputFix for AveTime {
+    fn state(&self) -> Vec<f64> {
+        let mut s = vec![self.n as f64, self.windows as f64];
+        s.extend(&self.sum);
+        s.extend(&self.total);
+        s
+    }
+
+    fn set_state(&mut self, s: &[f64]) -> bool {
+        let k = self.values.len();
+        if s.len() != 2 + 2 * k {
+            return false;
+        }
+        self.n = s[0] as u64;
+        self.windows = s[1] as u64;
+        self.sum.copy_from_slice(&s[2..2 + k]);
+        self.total.copy_from_slice(&s[2 + k..]);
+        true
+    }
+
     fn end_of_step(
         &mut self,
         id: &str,

@@ -127,6 +127,17 @@ pub trait OutputFix {
         ctx: &mut Ctx,
         interp: &mut Interpreter,
     ) -> Result<()>;
+
+    /// What the fix carries from step to step (running sums), for restart files.
+    fn state(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Takes back what [`OutputFix::state`] gave; false when it does not fit this fix's
+    /// definition (the fix then starts afresh).
+    fn set_state(&mut self, s: &[f64]) -> bool {
+        s.is_empty()
+    }
 }
 
 /// An output fix with its id, group and place of definition.
