@@ -242,3 +242,25 @@ fn truncated_and_corrupted_files_name_the_section() {
         }
     }
 }
+
+#[test]
+fn input_that_is_not_text_is_an_error_at_its_line_and_column() {
+    let r = Run::new("not-text")
+        .file("bin.lmp", "units si\nab\u{0}cd\n")
+        .script("units si\ninclude bin.lmp\n");
+    std::fs::write(r.dir.join("utf.lmp"), b"units si\ndim\xffension 2\n").unwrap();
+    let o = r.run(&[]);
+    assert_eq!(o.code, 1);
+    assert!(
+        o.stderr.contains("bin.lmp:2:3: error:") && o.stderr.contains("NUL"),
+        "{}",
+        o.stderr
+    );
+    let o = meniscus(&r.dir, 1, "utf.lmp").output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        err.contains("utf.lmp:2:4: error:") && err.contains("0xff"),
+        "{err}"
+    );
+}

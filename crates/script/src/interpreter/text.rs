@@ -18,7 +18,7 @@ pub fn script_text(name: &str, bytes: Vec<u8>) -> Result<String> {
             let before = String::from_utf8_lossy(&b[..at]);
             check_nul(name, &before)?;
             Err(ScriptError::at(
-                &location(name, &before, &b[at..]),
+                &location(name, &before),
                 format!(
                     "byte 0x{:02x} is not UTF-8 text: '{name}' is not a text file (an input script must be UTF-8 text)",
                     b[at]
@@ -33,14 +33,14 @@ pub fn check_nul(name: &str, text: &str) -> Result<()> {
     match text.find('\0') {
         None => Ok(()),
         Some(k) => Err(ScriptError::at(
-            &location(name, &text[..k], text[k..].as_bytes()),
+            &location(name, &text[..k]),
             format!("a NUL byte: '{name}' is not a text file (an input script must be UTF-8 text)"),
         )),
     }
 }
 
 /// The location just after `before`; the line text is the valid part of that line.
-fn location(name: &str, before: &str, _rest: &[u8]) -> Location {
+fn location(name: &str, before: &str) -> Location {
     let line = before.matches('\n').count() + 1;
     let start = before.rfind('\n').map_or(0, |k| k + 1);
     let line_text: String = before[start..].chars().filter(|&c| c != '\0').collect();
