@@ -6,5 +6,6 @@ mod common;
 mod current_names;
 mod errors;
 mod examples;
+mod restart;
 mod runs;
 mod tools;
