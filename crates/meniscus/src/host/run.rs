@@ -66,13 +66,16 @@ impl sph::Hooks for StepHooks<'_> {
     }
 
     /// The pair virial where output may read `press`: the thermo steps (with the set-up and
-    /// the run's last step) and, when output fixes exist, every step.
+    /// the run's last step), the restart steps (the continuation's first thermo line reads
+    /// it) and, when output fixes exist, every step.
     fn virial_due(&mut self, step: u64) -> bool {
         let every = self.st.thermo.every;
+        let restart = self.st.restart.every;
         self.output_fixes
             || step == self.first_step
             || step == self.last_step
             || (every > 0 && step.is_multiple_of(every))
+            || (restart > 0 && step.is_multiple_of(restart))
     }
 }
 

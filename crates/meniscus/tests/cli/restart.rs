@@ -69,6 +69,8 @@ fix           hold walls setforce 0 0 0
 fix           integrate all meso
 variable      ke equal ke
 fix           avg all ave/time 1 5 10 v_ke ave running
+thermo        5
+thermo_style  custom step ke press
 ";
 
 fn droplet(name: &str) -> Run {
@@ -96,13 +98,29 @@ fn meniscus(dir: &Path, threads: u32, script: &str) -> Command {
     c
 }
 
-fn run_ok(dir: &Path, threads: u32, script: &str) {
-    let o = meniscus(dir, threads, script).output().unwrap();
+fn run_ok(dir: &Path, threads: u32, script: &str) -> String {
+    let o = meniscus(dir, threads, script)
+        .stdout(Stdio::piped())
+        .output()
+        .unwrap();
     assert!(
         o.status.success(),
         "{script} on {threads} threads failed: {}",
         String::from_utf8_lossy(&o.stderr)
     );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The thermo line of `step` (`step ke press`).
+fn thermo_at(stdout: &str, step: u64) -> String {
+    stdout
+        .lines()
+        .find(|l| {
+            l.split_whitespace().next() == Some(&step.to_string())
+                && l.split_whitespace().count() == 3
+        })
+        .unwrap_or_else(|| panic!("no thermo line of step {step} in\n{stdout}"))
+        .to_string()
 }
 
 /// A step to kill at, different from run to run (no random-number crate needed).
@@ -191,10 +209,20 @@ fn two_alternating_files_and_write_restart_continue_the_run() {
             "variable nx index 20\ninclude case2.lmp\nread_restart b.rst\ninclude forces.lmp\nrun 40 upto\nwrite_data from_b.dat\n",
         );
     let dir = r.dir.clone();
-    run_ok(&dir, 1, "straight.lmp");
+    let out = run_ok(&dir, 1, "straight.lmp");
     run_ok(&dir, 1, "first.lmp");
-    run_ok(&dir, 1, "second.lmp");
+    let second = run_ok(&dir, 1, "second.lmp");
     run_ok(&dir, 1, "third.lmp");
+    // the continuation's first thermo line, pressure (pair virial) included, is the
+    // uninterrupted run's line of that step
+    assert_eq!(thermo_at(&second, 25), thermo_at(&out, 25));
+    let press: f64 = thermo_at(&out, 25)
+        .split_whitespace()
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(press != 0.0);
     let straight = std::fs::read(dir.join("straight.dat")).unwrap();
     assert!(std::fs::read(dir.join("resumed.dat")).unwrap() == straight);
     // a.rst holds steps 7 and 21, b.rst step 14

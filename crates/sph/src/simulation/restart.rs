@@ -67,6 +67,8 @@ pub struct Resume {
     pub zero_drho: bool,
     /// de/dt are all zero after the last force evaluation (the integration skips e).
     pub zero_de: bool,
+    /// The pair virial of the last force evaluation, when it summed it ([`Simulation::virial`]).
+    pub virial: Option<DVec3>,
 }
 
 impl Simulation {
@@ -81,6 +83,7 @@ impl Simulation {
             rows: self.nlist.neighbors.clone(),
             zero_drho: self.zero_rates.drho,
             zero_de: self.zero_rates.de,
+            virial: self.virial.filter(|v| v.0 == self.step).map(|v| v.1),
         });
         FullState {
             domain: self.domain.clone(),
@@ -171,6 +174,7 @@ impl Simulation {
             drho: r.zero_drho,
             de: r.zero_de,
         };
+        self.virial = r.virial.map(|v| (self.step, v));
         self.ready = true;
         self.check_blow_up(None)?;
         if self.snapshot_every > 0 {

@@ -134,6 +134,7 @@ pub fn write(
         o.f64(d.lo[a]);
         o.f64(d.hi[a]);
         o.u8(d.boundary[a].letter() as u8);
+        o.f64(d.shrink_margin[a]);
     }
     o.u32(s.ntypes);
     for m in &s.type_mass[1..] {
@@ -203,6 +204,8 @@ pub fn write(
             o.u8(1);
             o.u8(r.zero_drho as u8);
             o.u8(r.zero_de as u8);
+            o.u8(r.virial.is_some() as u8);
+            (0..3).for_each(|a| o.f64(r.virial.unwrap_or_default()[a]));
             r.x_built
                 .iter()
                 .for_each(|x| (0..3).for_each(|a| o.f64(x[a])));
@@ -282,6 +285,7 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
     }
     let (mut lo, mut hi) = (DVec3::ZERO, DVec3::ZERO);
     let mut boundary = [Boundary::Periodic; 3];
+    let mut margin = DVec3::ZERO;
     for a in 0..3 {
         lo[a] = b.f64()?;
         hi[a] = b.f64()?;
@@ -291,6 +295,7 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
             b's' => Boundary::Shrink,
             c => return Err(b.bad(format!("unknown boundary letter {c}"))),
         };
+        margin[a] = b.f64()?;
     }
     let ntypes = b.u32()?;
     if ntypes as u64 > n as u64 + 1_000_000 {
@@ -375,6 +380,9 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
     let resume = if l.bool()? {
         let zero_drho = l.bool()?;
         let zero_de = l.bool()?;
+        let has_virial = l.bool()?;
+        let w = DVec3::new(l.f64()?, l.f64()?, l.f64()?);
+        let virial = has_virial.then_some(w);
         let x_built = (0..n)
             .map(|_| Ok(DVec3::new(l.f64()?, l.f64()?, l.f64()?)))
             .collect::<Result<Vec<_>, String>>()?;
@@ -395,6 +403,7 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
             rows,
             zero_drho,
             zero_de,
+            virial,
         })
     } else {
         None
@@ -455,7 +464,10 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
         atom_style,
         skin,
         state: FullState {
-            domain: Domain::new(dim, lo, hi, boundary),
+            domain: Domain {
+                shrink_margin: margin,
+                ..Domain::new(dim, lo, hi, boundary)
+            },
             ntypes,
             per_type_mass: atom_style == AtomStyle::Meso,
             type_mass,
