@@ -14,7 +14,11 @@
 //! quantity leaves room for that and no more. A term missing from one path, a wrong sign or
 //! factor, or a pair dropped at a cutoff differs at O(1).
 
+#[path = "support/want_virial.rs"]
+mod want_virial;
+
 use sph::*;
+use want_virial::WantVirial;
 
 /// Deterministic numbers in [0, 1) (a 64-bit LCG; no dependency needed for a test).
 struct Lcg(u64);
@@ -253,18 +257,6 @@ fn state(sim: &Simulation) -> State {
         .collect();
     s.sort_by_key(|r| r.0);
     s
-}
-
-/// Hooks that ask for the pair virial at every force evaluation.
-struct WantVirial;
-
-impl Hooks for WantVirial {
-    fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
-        Err("no fields".into())
-    }
-    fn virial_due(&mut self, _: u64) -> bool {
-        true
-    }
 }
 
 /// Largest difference of each quantity relative to its largest magnitude (ρ, c, f, dρ/dt,

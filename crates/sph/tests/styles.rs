@@ -21,6 +21,8 @@ mod hand;
 mod heat;
 #[path = "styles/meso.rs"]
 mod meso;
+#[path = "support/want_virial.rs"]
+mod want_virial;
 
 use hand::{Part, Rates, Sums};
 use sph::*;

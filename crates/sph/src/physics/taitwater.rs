@@ -64,9 +64,25 @@ pub fn state(rho: f64, rho0: f64, c0: f64) -> [f64; 2] {
 }
 
 fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
-    match c {
-        Some(&Coeff::TaitWater { rho0, c0, .. }) => state(p.rho, rho0, c0),
-        _ => [0.0, 0.0],
+    eos_state(c.and_then(eos), p)
+}
+
+/// The `meso` state of a particle under the Tait equation of state `t` (`[0, 0]` for a type
+/// without one), for both Tait styles of the `meso` family.
+pub(super) fn eos_state(t: Option<TaitType>, p: &ParticleState) -> [f64; 2] {
+    match t {
+        Some(t) => state(p.rho, t.rho0, t.c0),
+        None => [0.0, 0.0],
+    }
+}
+
+/// The equation of state of the `meso` Tait styles: γ = 7, p_b = 1.
+pub(super) fn seven(rho0: f64, c0: f64) -> TaitType {
+    TaitType {
+        rho0,
+        c0,
+        gamma: 7.0,
+        pb: 1.0,
     }
 }
 
@@ -79,12 +95,7 @@ fn pair(c: &Coeff, q: &PairState) -> PairTerm {
 
 fn eos(c: &Coeff) -> Option<TaitType> {
     match *c {
-        Coeff::TaitWater { rho0, c0, .. } => Some(TaitType {
-            rho0,
-            c0,
-            gamma: 7.0,
-            pb: 1.0,
-        }),
+        Coeff::TaitWater { rho0, c0, .. } => Some(seven(rho0, c0)),
         _ => None,
     }
 }

@@ -40,10 +40,7 @@ fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
 }
 
 fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
-    match c {
-        Some(&Coeff::TaitWaterMorris { rho0, c0, .. }) => super::taitwater::state(p.rho, rho0, c0),
-        _ => [0.0, 0.0],
-    }
+    super::taitwater::eos_state(c.and_then(eos), p)
 }
 
 fn pair(c: &Coeff, q: &PairState) -> PairTerm {
@@ -55,12 +52,7 @@ fn pair(c: &Coeff, q: &PairState) -> PairTerm {
 
 fn eos(c: &Coeff) -> Option<TaitType> {
     match *c {
-        Coeff::TaitWaterMorris { rho0, c0, .. } => Some(TaitType {
-            rho0,
-            c0,
-            gamma: 7.0,
-            pb: 1.0,
-        }),
+        Coeff::TaitWaterMorris { rho0, c0, .. } => Some(super::taitwater::seven(rho0, c0)),
         _ => None,
     }
 }

@@ -2,6 +2,7 @@
 //! original `meso` package (reference-physics.md §3.1, §3.2, §3.5).
 
 use super::hand::*;
+use super::want_virial::WantVirial;
 use super::*;
 
 /// Per-type EOS of the two-type Tait configurations: (ρ₀, c₀, mass).
@@ -108,18 +109,6 @@ fn tait_styles_match_hand_sums() {
             assert_rates(&what, &got, &want, true, &[0, 1, 2]);
             assert_eq!(got[3], Rates::default(), "{what}: d is beyond every cutoff");
         }
-    }
-}
-
-/// Hooks that ask for the pair virial at every force evaluation.
-struct WantVirial;
-
-impl Hooks for WantVirial {
-    fn eval(&mut self, _: FieldId, _: &View, _: &mut [f64]) -> std::result::Result<(), String> {
-        Err("no fields".into())
-    }
-    fn virial_due(&mut self, _: u64) -> bool {
-        true
     }
 }
 
