@@ -3,6 +3,7 @@
 //! One step, in the order of the reference (reference-physics.md §6):
 //! 1. initial integrate (`fix meso`: e, ρ half steps; ṽ = v + dt f/m; v half kick; drift);
 //! 2. ghost refresh, or on a rebuild step wrap, shrink-wrap, sort by cell, new ghosts and lists;
+//!    then `fix phase_change` on its steps (new particles: the lists are rebuilt);
 //! 3. pair passes (density → colour gradient → forces);
 //! 4. post-force fixes in definition order;
 //! 5. final integrate (v, e, ρ second half steps);
@@ -13,6 +14,7 @@ mod constraints;
 mod forces;
 mod integrate;
 mod neighbours;
+mod phase_change;
 
 use crate::domain::Domain;
 use crate::error::{Result, SphError};
@@ -333,7 +335,11 @@ impl Simulation {
     }
 
     /// Adds a fix; an existing fix with the same id is replaced in place, as in LAMMPS.
-    pub fn add_fix(&mut self, f: NamedFix) {
+    pub fn add_fix(&mut self, mut f: NamedFix) {
+        if let Fix::PhaseChange(pc) = &mut f.fix {
+            // the reference acts first on the step after the one it is defined at
+            pc.state.next_step.get_or_insert(self.step + 1);
+        }
         if let Some(old) = self.fixes.iter_mut().find(|o| o.id == f.id) {
             *old = f;
         } else {
@@ -434,6 +440,7 @@ impl Simulation {
         }
         self.ready = false;
         self.fix_lists.clear(); // fixes and groups may have changed since the last run
+        self.setup_phase_change()?;
         self.refresh_neighbors(None)?;
         self.halo.forward(&mut self.particles, Field::MassCv);
         if let Some(ff) = self.forcefield.as_ref() {
@@ -457,6 +464,7 @@ impl Simulation {
         let stale = self.initial_integrate();
         self.timings.integrate += t0.elapsed().as_secs_f64();
         self.refresh_neighbors(stale)?;
+        self.phase_change()?;
         self.compute_forces();
         let t1 = Instant::now();
         self.post_force(hooks)?;

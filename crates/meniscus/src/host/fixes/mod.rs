@@ -9,6 +9,7 @@
 //! | [`force`] | setforce addforce gravity enforce2d |
 //! | [`setmeso`] | setmeso setmesode |
 //! | [`dt_reset`] | dt/reset |
+//! | [`phase_change`](mod@phase_change) | phase_change |
 //! | [`print`](mod@print) | print |
 //! | [`ave`] | the words of ave/time and ave/spatial; [`ave_time`] and [`ave_spatial`] run them |
 //! | [`args`] | what parsers share: numbers or `v_` variables, `region` keywords, files |
@@ -24,6 +25,7 @@ mod ave_time;
 mod dt_reset;
 mod force;
 mod integrate;
+mod phase_change;
 mod print;
 mod setmeso;
 
@@ -72,6 +74,7 @@ pub const STYLES: &[FixStyle] = &[
     style("setmeso", "meso_rho/meso_e/meso_t V [region/noregion R]", setmeso::setmeso),
     style("setmesode", "V/NULL [region R]", setmeso::setmesode),
     style("dt/reset", "N dtmin/NULL dtmax/NULL xmax [units box/lattice]", dt_reset::dt_reset),
+    style("phase_change", "Tc Tt Hwv dr m_new cutoff from_type to_type N seed P/ENERGY rate region R [attempt n] [units box] [model split/latent] [weights kernel/reference] [random counter/park] [split conserving/half] [nodonor skip/error] [reference]", phase_change::phase_change),
     style("print", "N text [file/append F] [screen yes/no] [title T]", print::print),
     style("ave/time", "Nevery Nrepeat Nfreq values... [file F] [ave one/running]", ave::time),
     style("ave/spatial", "Nevery Nrepeat Nfreq x/y/z origin delta values... [units box/lattice/reduced] [region R] [file F] [ave one/running] (one dimension of bins)", ave::spatial),
@@ -79,7 +82,6 @@ pub const STYLES: &[FixStyle] = &[
 
 /// LAMMPS fix styles meniscus does not run (named in the error as valid but unsupported).
 const OTHER_STYLES: &[&str] = &[
-    "phase_change",
     "ave/chunk",
     "nve",
     "nvt",

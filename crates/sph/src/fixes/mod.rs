@@ -1,6 +1,9 @@
 //! Fixes: the integrator of `fix meso` and `fix meso/stationary`, the constraints applied
 //! after the pair forces (setforce, addforce, gravity, enforce2d, setmeso, setmesode), and
-//! `fix dt/reset`. They run in definition order, as in LAMMPS.
+//! `fix dt/reset`, and `fix phase_change` ([`phase_change`]). They run in definition order, as
+//! in LAMMPS.
+
+pub mod phase_change;
 
 use crate::region::Shape;
 use glam::DVec3;
@@ -107,6 +110,9 @@ pub enum Fix {
         /// Step of the last change (the fix's scalar).
         last_change: u64,
     },
+    /// `fix phase_change`: particles change phase (and new ones appear) on its steps, before
+    /// the neighbour lists are brought up to date ([`phase_change::PhaseChange`]).
+    PhaseChange(Box<phase_change::PhaseChange>),
 }
 
 /// A fix with its id and group.
