@@ -5,5 +5,6 @@ mod commands_doc;
 mod common;
 mod errors;
 mod examples;
+mod phase_change;
 mod runs;
 mod tools;

@@ -44,9 +44,12 @@ impl Simulation {
                     nf.id
                 )));
             }
-            for t in [pc.from_type, pc.to_type] {
+            for (t, what) in [(pc.from_type, "from_type"), (pc.to_type, "to_type")] {
                 if t == 0 || t > ntypes {
-                    return Err(SphError::UnknownType { kind: t, ntypes });
+                    return Err(SphError::Setup(format!(
+                        "fix {}: phase_change {what} {t} is outside the box's types 1..={ntypes}",
+                        nf.id
+                    )));
                 }
             }
             if pc.cutoff > rc {
