@@ -10,6 +10,7 @@ pub mod cylinder;
 mod sizing;
 mod square_to_sphere;
 mod stack;
+pub mod stefan;
 mod wetting;
 
 pub use sizing::{
