@@ -197,14 +197,12 @@ fn energy_mass_and_momentum_books_balance_over_a_boiling_run() {
     }
 }
 
+/// (id, type, x, v, m, e) of one particle.
+type Row = (u64, u32, [f64; 3], [f64; 3], f64, f64);
+
 /// Every owned particle's (id, type, x, v, m, e), sorted by id, after `steps` steps on
 /// `threads` threads.
-fn run_on(
-    threads: usize,
-    steps: u64,
-    dim: usize,
-    stream: Stream,
-) -> Vec<(u64, u32, [f64; 3], [f64; 3], f64, f64)> {
+fn run_on(threads: usize, steps: u64, dim: usize, stream: Stream) -> Vec<Row> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

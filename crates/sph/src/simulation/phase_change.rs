@@ -161,21 +161,21 @@ impl Simulation {
         let mut list = Vec::with_capacity(events.len());
         for ev in events {
             match ev? {
-                Some(ev) if ev.donors.is_empty() => {
-                    if pc.nodonor == NoDonor::Error {
-                        let p = &self.particles;
-                        return Err(SphError::BlowUp {
-                            step,
-                            id: p.id[ev.parent],
-                            kind: p.kind[ev.parent],
-                            what: format!(
-                                "would split (fix {fix_id} phase_change) but no type {} neighbour weighs more than m_new/2 = {} (the reference divides by zero here)",
-                                pc.from_type,
-                                0.5 * pc.m_new
-                            ),
-                        });
-                    }
+                Some(ev) if ev.donors.is_empty() && pc.nodonor == NoDonor::Error => {
+                    let p = &self.particles;
+                    return Err(SphError::BlowUp {
+                        step,
+                        id: p.id[ev.parent],
+                        kind: p.kind[ev.parent],
+                        what: format!(
+                            "would split (fix {fix_id} phase_change) but no type {} neighbour weighs more than m_new/2 = {} (the reference divides by zero here)",
+                            pc.from_type,
+                            0.5 * pc.m_new
+                        ),
+                    });
                 }
+                // skipped: nothing can give it mass
+                Some(ev) if ev.donors.is_empty() => {}
                 Some(ev) => list.push(ev),
                 None => {}
             }
@@ -222,7 +222,7 @@ impl Simulation {
             // donors keep their energy m·e: their specific e rises
             let m_old = p.mass[i];
             p.mass[i] -= d;
-            if !(p.mass[i] > 0.0) {
+            if p.mass[i].partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 return Err(SphError::BlowUp {
                     step,
                     id: p.id[i],
@@ -272,7 +272,7 @@ impl Simulation {
         let mut w = Vec::new();
         for &j in self.nlist.of(i) {
             let j = j as usize;
-            if p.kind[j] != pc.from_type || !(p.mass[j] > 0.5 * pc.m_new) {
+            if p.kind[j] != pc.from_type || p.mass[j] <= 0.5 * pc.m_new {
                 continue;
             }
             let r = (p.x[i] - p.x[j]).length();
