@@ -177,6 +177,34 @@ pub enum SphError {
         /// The parser's message.
         message: String,
     },
+    /// `fix phase_change` under per-type masses.
+    #[error("fix {fix}: phase_change needs per-particle masses (atom_style meso/multiphase)")]
+    PhaseChangeTypeMass {
+        /// Fix ID.
+        fix: String,
+    },
+    /// `fix phase_change` naming a type the box does not have.
+    #[error("fix {fix}: phase_change {what} {kind} is outside the box's types 1..={ntypes}")]
+    PhaseChangeType {
+        /// Fix ID.
+        fix: String,
+        /// `from_type` or `to_type`.
+        what: &'static str,
+        /// The type given.
+        kind: u32,
+        /// Types of the box.
+        ntypes: u32,
+    },
+    /// `fix phase_change` whose cutoff reaches beyond the pair lists.
+    #[error("fix {fix}: phase_change cutoff {cutoff} exceeds the largest pair cutoff {max} (its neighbours come from the pair list)")]
+    PhaseChangeCutoff {
+        /// Fix ID.
+        fix: String,
+        /// The fix's cutoff.
+        cutoff: f64,
+        /// The largest pair cutoff.
+        max: f64,
+    },
     /// The state stopped being finite or a particle left the box.
     #[error("blow-up at step {step}: particle {id} (type {kind}) {what}")]
     BlowUp {

@@ -107,6 +107,27 @@ fn set_up_errors_keep_their_words() {
             },
             "pair_coeff sph/x: bad",
         ),
+        (
+            SphError::PhaseChangeTypeMass { fix: "pc".into() },
+            "fix pc: phase_change needs per-particle masses (atom_style meso/multiphase)",
+        ),
+        (
+            SphError::PhaseChangeType {
+                fix: "pc".into(),
+                what: "to_type",
+                kind: 4,
+                ntypes: 3,
+            },
+            "fix pc: phase_change to_type 4 is outside the box's types 1..=3",
+        ),
+        (
+            SphError::PhaseChangeCutoff {
+                fix: "pc".into(),
+                cutoff: 0.2,
+                max: 0.1,
+            },
+            "fix pc: phase_change cutoff 0.2 exceeds the largest pair cutoff 0.1 (its neighbours come from the pair list)",
+        ),
     ];
     for (e, text) in cases {
         assert_eq!(e.to_string(), text, "{e:?}");

@@ -6,6 +6,7 @@ mod common;
 mod current_names;
 mod errors;
 mod examples;
+mod phase_change;
 mod restart;
 mod runs;
 mod tools;

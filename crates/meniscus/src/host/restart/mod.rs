@@ -234,9 +234,13 @@ pub fn reattach(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) {
         .as_mut()
         .and_then(|s| s.fixes.iter_mut().find(|f| &f.id == id))
     {
-        if let (Fix::DtReset { last_change, .. }, [v]) = (&mut nf.fix, saved.as_slice()) {
-            *last_change = *v as u64;
-            ok = true;
+        match (&mut nf.fix, saved.as_slice()) {
+            (Fix::DtReset { last_change, .. }, [v]) => {
+                *last_change = *v as u64;
+                ok = true;
+            }
+            (Fix::PhaseChange(pc), v) => ok = state::set_phase_change_state(&mut pc.state, v),
+            _ => {}
         }
     } else if let Some(hf) = m.st.hfixes.iter_mut().find(|f| &f.id == id) {
         ok = hf.kind.set_state(&saved);

@@ -64,14 +64,44 @@ fn units_of(s: &str) -> Option<Units> {
     })
 }
 
+/// A phase-change fix's state as numbers (every value is an integer below 2⁵³ or a float,
+/// so the f64s hold it exactly): next step (−1: none), Park–Miller position, events, vapour
+/// mass created, latent heat charged.
+fn phase_change_state(s: &sph::fixes::phase_change::PhaseChangeState) -> Vec<f64> {
+    vec![
+        s.next_step.map_or(-1.0, |n| n as f64),
+        s.park as f64,
+        s.events as f64,
+        s.mass_created,
+        s.latent,
+    ]
+}
+
+/// The state [`phase_change_state`] wrote.
+pub fn set_phase_change_state(
+    s: &mut sph::fixes::phase_change::PhaseChangeState,
+    v: &[f64],
+) -> bool {
+    let [next, park, events, mass, latent] = *v else {
+        return false;
+    };
+    s.next_step = (next >= 0.0).then_some(next as u64);
+    s.park = park as i64;
+    s.events = events as u64;
+    s.mass_created = mass;
+    s.latent = latent;
+    true
+}
+
 /// The fixes of the session as the file records them.
 pub fn saved_fixes(sim: &Simulation, st: &State, hfixes: &[HostFix]) -> Vec<SavedFix> {
     st.fix_cmds
         .iter()
         .filter_map(|(id, words)| {
             if let Some(nf) = sim.fixes.iter().find(|f| &f.id == id) {
-                let state = match nf.fix {
-                    Fix::DtReset { last_change, .. } => vec![last_change as f64],
+                let state = match &nf.fix {
+                    Fix::DtReset { last_change, .. } => vec![*last_change as f64],
+                    Fix::PhaseChange(pc) => phase_change_state(&pc.state),
                     _ => Vec::new(),
                 };
                 return Some(SavedFix {
