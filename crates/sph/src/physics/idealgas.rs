@@ -30,7 +30,7 @@ pub const STYLE: Style = Style {
     eos: None,
 };
 
-fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
+pub(super) fn parse(args: &[Arg], _: u32, _: u32) -> Result<Coeff, ArgError> {
     let v = numbers(&STYLE, args)?;
     non_negative(&STYLE, 0, v[0])?;
     positive(&STYLE, 1, v[1])?;
@@ -54,7 +54,7 @@ fn particle_state(_: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
     state(p.rho, p.e, p.mass)
 }
 
-fn pair(c: &Coeff, q: &PairState) -> PairTerm {
+pub(super) fn pair(c: &Coeff, q: &PairState) -> PairTerm {
     match *c {
         Coeff::IdealGas { alpha, h } => super::meso::pair_term(Viscosity::Artificial, alpha, h, q),
         _ => PairTerm::ZERO,

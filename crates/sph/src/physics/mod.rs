@@ -89,6 +89,7 @@ styles! {
     taitwater_morris => TaitWaterMorris, TaitWaterMorris { rho0: f64, c0: f64, mu: f64, h: f64 };
     taitwater_multiphase => TaitWaterMultiphase, TaitWaterMultiphase { rho0: f64, c0: f64, eta: f64, gamma: f64, h: f64, pb: f64 };
     idealgas => IdealGas, IdealGas { alpha: f64, h: f64 };
+    idealgas_reference => IdealGasReference;
     lj => Lj, Lj { alpha: f64, h: f64 };
     heatconduction => HeatConduction, HeatConduction { d: f64, h: f64 };
     heatconduction_multiphase => HeatConductionMultiphase, HeatConductionMultiphase { k: f64, h: f64, clamp: Option<Clamp> };
