@@ -57,6 +57,13 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     let style = m.st.atom_style.ok_or_else(|| {
         cmd.error_at(0, "read_data: set atom_style meso or meso/multiphase first")
     })?;
+    let (natoms, ntypes) = header_counts(&text);
+    if let Some(n) = ntypes {
+        super::guard::check_types(cmd, n)?;
+    }
+    if let Some(n) = natoms {
+        super::guard::check_particles(cmd, n, 0, m.st.dim)?;
+    }
     let parsed = parse_data(&text, style)
         .map_err(|e| cmd.error_at(0, format!("read_data '{path}': {e}")))?;
     super::setup::make_sim(m, cmd, parsed.lo, parsed.hi, parsed.ntypes, style)?;
@@ -147,6 +154,23 @@ pub fn format_data(
         let _ = writeln!(s, "{} {:e} {:e} {:e}", p.id[i], v.x, v.y, v.z);
     }
     s
+}
+
+/// The header's `N atoms` and `N atom types`, read before the sections so that a file
+/// asking for more than fits is refused before anything is allocated.
+fn header_counts(text: &str) -> (Option<f64>, Option<f64>) {
+    let (mut atoms, mut types) = (None, None);
+    for line in text.lines().skip(1) {
+        let line = line.split('#').next().unwrap_or("").trim();
+        let w: Vec<&str> = line.split_whitespace().collect();
+        match w.as_slice() {
+            [n, "atoms"] => atoms = n.parse().ok(),
+            [n, "atom", "types"] => types = n.parse().ok(),
+            [name] if name.chars().next().is_some_and(|c| c.is_ascii_uppercase()) => break,
+            _ => {}
+        }
+    }
+    (atoms, types)
 }
 
 /// A parsed data file.

@@ -19,6 +19,7 @@ pub mod data;
 pub mod dcd;
 pub mod dump;
 pub mod fixes;
+pub mod guard;
 pub mod names;
 pub mod pair;
 pub mod restart;

@@ -90,6 +90,7 @@ pub(super) fn create_box(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Comma
     if n < 1 {
         return Err(cmd.error_at(0, "create_box: needs at least one atom type"));
     }
+    crate::host::guard::check_types(cmd, n as f64)?;
     let rid = cmd.words[2].text.clone();
     let r = m.st.region(cmd, 1, &rid)?;
     let ShapeKind::Block { lo, hi } = r.kind else {

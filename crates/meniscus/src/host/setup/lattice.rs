@@ -1,11 +1,12 @@
 //! `lattice` and `create_atoms`.
 
 use super::{g, say};
+use crate::host::guard;
 use crate::host::util::{type_range, Rng};
 use crate::host::{engine_err, Meniscus, Units};
 use lmp_script::{Command, Interpreter, Result, ScriptError};
 use sph::lattice::{Lattice, LatticeStyle};
-use sph::region::Shape;
+use sph::region::{Shape, ShapeKind};
 use sph::{Boundary, DVec3, ParticleInit};
 use std::sync::Arc;
 
@@ -175,6 +176,9 @@ pub(super) fn create_atoms(
     let sp = m.st.lattice_spacing();
     let sim = m.sim.as_mut().expect("checked");
     let dom = sim.domain.clone();
+    if let Some((n, _)) = random {
+        guard::check_particles(cmd, n as f64, sim.particles.n_local(), dom.dim)?;
+    }
     if let Some(x) = single {
         let s = if box_units { [1.0; 3] } else { sp };
         let p = DVec3::new(x[0] * s[0], x[1] * s[1], x[2] * s[2]);
@@ -233,6 +237,16 @@ pub(super) fn create_atoms(
                 Boundary::Fixed => {}
             }
         }
+        // only the lattice points near the region are made: its bounding box grown by a
+        // spacing (so points on its faces stay inside the half-open bounds), within the box;
+        // the points and their order are those of the whole box that the region keeps
+        if let Some((rl, rh)) = region.as_deref().and_then(bounds) {
+            let pad = DVec3::from(sp);
+            lo = lo.max(rl - pad);
+            hi = hi.min(rh + pad);
+        }
+        let n_now = sim.particles.n_local();
+        guard::check_particles(cmd, lattice_count(lat, lo, hi, dom.dim), n_now, dom.dim)?;
         points = lat.points(lo, hi, dom.dim, [false; 3]);
         if let Some(r) = &region {
             points.retain(|p| r.contains(*p));
@@ -245,4 +259,65 @@ pub(super) fn create_atoms(
     }
     say(interp, format!("Created {n} atoms"));
     Ok(())
+}
+
+/// An upper bound of the number of points of `lat` in `lo..hi` (what
+/// [`Lattice::points`] visits), as a float so that no request overflows it.
+fn lattice_count(lat: &Lattice, lo: DVec3, hi: DVec3, dim: usize) -> f64 {
+    let sp = lat.spacing();
+    let mut n = lat
+        .style
+        .basis()
+        .iter()
+        .filter(|b| dim == 3 || b[2] == 0.0)
+        .count() as f64;
+    for a in 0..dim {
+        let cells = ((hi[a] - lo[a]) / sp[a]).max(0.0);
+        n *= cells.floor() + 1.0;
+    }
+    if n.is_nan() {
+        f64::INFINITY
+    } else {
+        n
+    }
+}
+
+/// A box holding every point of region `r`, when it has one (`side out` and unbounded
+/// shapes have none).
+fn bounds(r: &Shape) -> Option<(DVec3, DVec3)> {
+    if r.outside {
+        return None;
+    }
+    match &r.kind {
+        ShapeKind::Block { lo, hi } => Some((*lo, *hi)),
+        ShapeKind::Sphere { c, r } => Some((*c - DVec3::splat(*r), *c + DVec3::splat(*r))),
+        ShapeKind::Cylinder {
+            axis,
+            c1,
+            c2,
+            r,
+            lo,
+            hi,
+        } => {
+            let (mut l, mut h) = (DVec3::splat(0.0), DVec3::splat(0.0));
+            let others: Vec<usize> = (0..3).filter(|a| a != axis).collect();
+            for (a, c) in others.iter().zip([*c1, *c2]) {
+                l[*a] = c - r;
+                h[*a] = c + r;
+            }
+            l[*axis] = *lo;
+            h[*axis] = *hi;
+            Some((l, h))
+        }
+        ShapeKind::Intersect(parts) => parts
+            .iter()
+            .filter_map(|p| bounds(p))
+            .reduce(|a, b| (a.0.max(b.0), a.1.min(b.1))),
+        ShapeKind::Union(parts) => parts
+            .iter()
+            .map(|p| bounds(p))
+            .collect::<Option<Vec<_>>>()?
+            .into_iter()
+            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1))),
+    }
 }
