@@ -16,7 +16,9 @@
 //! ```
 //!
 //! Integers are written as `%d`, floats as `%g` (or `%.Ng` with more digits); values are
-//! separated by one space and lines have no trailing blank.
+//! separated by one space and lines have no trailing blank. `dump_modify format` gives
+//! columns C formats of their own ([`ColumnFormats`]), applied by a formatter the caller
+//! supplies (this crate has no `printf`).
 
 use crate::error::{IoError, Result};
 use crate::format::{write_e, write_g};
@@ -51,6 +53,49 @@ pub struct DumpCustomOptions {
     /// Also write an `ITEM: TIME` section before the step (`dump_modify time yes`)
     /// (default: false).
     pub write_time: bool,
+    /// User formats of the columns (`dump_modify format`) (default: none).
+    pub formats: ColumnFormats,
+}
+
+/// Formats one value with one C conversion (`%d`, `%.17g`, `x=%e`, ...), already checked.
+pub type FormatFn = fn(&str, f64) -> String;
+
+/// `dump_modify format`: C formats by column (`format N`), by kind (`format int`,
+/// `format float`) and for the whole line (`format line`, one word per column), in that
+/// order of precedence, as LAMMPS applies them.
+#[derive(Debug, Clone, Default)]
+pub struct ColumnFormats {
+    /// `format line`: one format per column, from the first.
+    pub line: Vec<String>,
+    /// `format int`.
+    pub int: Option<String>,
+    /// `format float`.
+    pub float: Option<String>,
+    /// `format N` (0-based column index).
+    pub column: Vec<(usize, String)>,
+    /// The formatter; without one, every column keeps its default.
+    pub apply: Option<FormatFn>,
+}
+
+// by the formats and whether a formatter is set (function addresses are not comparable)
+impl PartialEq for ColumnFormats {
+    fn eq(&self, o: &Self) -> bool {
+        (&self.line, &self.int, &self.float, &self.column, self.apply.is_some())
+            == (&o.line, &o.int, &o.float, &o.column, o.apply.is_some())
+    }
+}
+
+impl Eq for ColumnFormats {}
+
+impl ColumnFormats {
+    /// The user format of column `k` (an integer column when `int`), if any.
+    pub fn of(&self, k: usize, int: bool) -> Option<&str> {
+        if let Some((_, f)) = self.column.iter().rev().find(|(c, _)| *c == k) {
+            return Some(f);
+        }
+        let kind = if int { &self.int } else { &self.float };
+        kind.as_deref().or(self.line.get(k).map(String::as_str))
+    }
 }
 
 impl Default for DumpCustomOptions {
@@ -61,6 +106,7 @@ impl Default for DumpCustomOptions {
             pad: 0,
             box_format: BoxFormat::G,
             write_time: false,
+            formats: ColumnFormats::default(),
         }
     }
 }
@@ -101,10 +147,27 @@ pub fn format_dump_custom(out: &mut String, frame: &Frame, opts: &DumpCustomOpti
         out.push_str(c.name);
     }
     out.push('\n');
+    let user: Vec<Option<&str>> = frame
+        .columns
+        .iter()
+        .enumerate()
+        .map(|(k, c)| match opts.formats.apply {
+            Some(_) => opts.formats.of(k, matches!(c.data, Column::Int(_))),
+            None => None,
+        })
+        .collect();
     for i in order.iter().copied() {
         for (k, c) in frame.columns.iter().enumerate() {
             if k > 0 {
                 out.push(' ');
+            }
+            if let (Some(f), Some(apply)) = (user[k], opts.formats.apply) {
+                let v = match c.data {
+                    Column::Int(v) => v[i] as f64,
+                    Column::Float(v) => v[i],
+                };
+                out.push_str(&apply(f, v));
+                continue;
             }
             match c.data {
                 Column::Int(v) => {

@@ -36,7 +36,9 @@ pub use animate::{
 };
 pub use atomic::write_atomic;
 pub use columns::{read_columns, ColumnTable};
-pub use dump_custom::{format_dump_custom, BoxFormat, DumpCustomOptions, DumpCustomWriter};
+pub use dump_custom::{
+    format_dump_custom, BoxFormat, ColumnFormats, DumpCustomOptions, DumpCustomWriter, FormatFn,
+};
 pub use dump_read::{parse_dump, read_dump, DumpFrame, DumpReader, OwnedColumn};
 pub use error::{IoError, Result};
 pub use format::{fmt_g, fmt_g_prec, write_g};

@@ -39,6 +39,10 @@ pub struct Cli {
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// For scripts one did not write: refuse `shell` (but `shell mkdir` below the working
+    /// directory) and every output file outside the working directory.
+    #[arg(long)]
+    pub safe: bool,
     /// Print the table of supported commands (Markdown) and exit.
     #[arg(long)]
     pub list_commands: bool,
@@ -54,6 +58,7 @@ const FLAGS: &[(&[&str], &str)] = &[
     (&["-nocite", "-nc"], "--nocite"),
     (&["-sf", "-suffix"], "--sf"),
     (&["-pk", "-package"], "--pk"),
+    (&["-safe"], "--safe"),
 ];
 
 /// Rewrites LAMMPS-style flags (`-in`, `-var`, ...) to `--in`, `--var`, ...; everything else

@@ -124,6 +124,8 @@ fn run_script(cli: Cli) -> i32 {
     }
     let tty = std::io::stderr().is_terminal();
     let mut host = host::Meniscus::new(tty, !tty);
+    interp.set_safe(cli.safe);
+    host.st.safe = cli.safe;
     let start = std::time::Instant::now();
     let result = match cli.input.as_deref() {
         Some(path) => interp.run_file(path, &mut host),

@@ -48,7 +48,10 @@
 //!   `partition`, multi-partition `world`/`universe` semantics.
 //!
 //! Scripts are trusted input: `shell` runs anything through `sh -c` (built-ins `cd mkdir rm
-//! rmdir mv putenv` run in-process, as in LAMMPS).
+//! rmdir mv putenv` run in-process, as in LAMMPS). [`Interpreter::set_safe`] turns that
+//! off for scripts one did not write: `shell` is refused (but for `shell mkdir` below the
+//! working directory) and `log` and `print ... file` write only below the working
+//! directory ([`safe::outside_cwd`], which a host applies to its own output files).
 #![warn(missing_docs)]
 
 mod error;
@@ -57,6 +60,7 @@ mod format;
 mod interpreter;
 mod lexer;
 mod output;
+pub mod safe;
 mod substitute;
 mod variables;
 

@@ -19,6 +19,7 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 ));
             }
         }
+        super::util::check_write(m.st.safe, cmd, 0, &path)?;
         let sim = super::need_sim(&mut m.sim, cmd)?;
         let style = match m.st.atom_style {
             Some(s) if s.per_type_mass() == sim.per_type_mass => s,

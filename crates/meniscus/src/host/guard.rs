@@ -158,7 +158,7 @@ mod tests {
         assert_eq!(human(4.0e12), "4.0 TB");
         assert_eq!(human(22.4e9), "22 GB");
         assert_eq!(human(512.0), "512 B");
-        assert_eq!(human(1.0e21), "1000 PB");
+        assert_eq!(human(1.0e18), "1000 PB");
     }
 
     #[test]

@@ -162,6 +162,8 @@ pub struct State {
     /// Nothing changed the particles, groups or interactions since the last step (a
     /// restart file written now continues the run).
     pub fresh: bool,
+    /// `--safe`: output files only below the working directory.
+    pub safe: bool,
 }
 
 impl State {
@@ -194,6 +196,7 @@ impl State {
             restart: restart::Settings::default(),
             restored: restart::Restored::default(),
             fresh: false,
+            safe: false,
         }
     }
 
@@ -329,10 +332,11 @@ impl lmp_script::Host for Meniscus {
 
     fn clear(&mut self, _interp: &mut Interpreter) -> Result<()> {
         let (bar, lines) = (self.st.progress_bar, self.st.progress_lines);
-        let dir = self.st.fallback_dir.clone();
+        let (dir, safe) = (self.st.fallback_dir.clone(), self.st.safe);
         self.sim = None;
         self.st = State::new(bar, lines);
         self.st.fallback_dir = dir;
+        self.st.safe = safe;
         Ok(())
     }
 

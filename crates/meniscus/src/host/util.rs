@@ -126,3 +126,12 @@ impl Rng {
         (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
     }
 }
+
+/// In safe mode (`--safe`), an error at argument `i` of `cmd` when the output file `path`
+/// is not below the working directory.
+pub fn check_write(safe: bool, cmd: &Command, i: usize, path: &str) -> Result<()> {
+    match safe.then(|| lmp_script::safe::outside_cwd(path)).flatten() {
+        Some(why) => Err(cmd.error_at(i, format!("{}: --safe: {why}", cmd.name()))),
+        None => Ok(()),
+    }
+}

@@ -49,6 +49,7 @@ pub struct Interpreter {
     eval_stack: Vec<String>,
     nesting: usize,
     rng: HashMap<u64, u64>,
+    safe: bool,
 }
 
 impl Default for Interpreter {
@@ -69,6 +70,28 @@ impl Interpreter {
             eval_stack: Vec::new(),
             nesting: 0,
             rng: HashMap::new(),
+            safe: false,
+        }
+    }
+
+    /// Safe mode: no program runs (`shell` is refused, but for `shell mkdir` below the
+    /// working directory) and `log` and `print ... file` write only below the working
+    /// directory.
+    pub fn set_safe(&mut self, on: bool) {
+        self.safe = on;
+    }
+
+    /// Whether safe mode is on.
+    pub fn safe(&self) -> bool {
+        self.safe
+    }
+
+    /// In safe mode, an error at word `i` of `cmd` when `path` is outside the working
+    /// directory.
+    pub fn check_write(&self, cmd: &Command, i: usize, path: &str) -> Result<()> {
+        match self.safe.then(|| crate::safe::outside_cwd(path)).flatten() {
+            Some(why) => Err(cmd.error_at(i, format!("{}: --safe: {why}", cmd.name()))),
+            None => Ok(()),
         }
     }
 

@@ -32,6 +32,10 @@ impl Interpreter {
             }
             i += 2;
         }
+        if let Some((path, _)) = &file {
+            let i = cmd.words.iter().rposition(|w| w.text == *path).unwrap_or(1);
+            self.check_write(cmd, i.saturating_sub(1), path)?;
+        }
         if screen {
             self.out.message(&text);
         }
@@ -59,6 +63,7 @@ impl Interpreter {
             self.out.close_log();
             return Ok(());
         }
+        self.check_write(cmd, 0, &f.text)?;
         self.out
             .open_log(Path::new(&f.text), cmd.args().len() == 2)
             .map_err(|e| ScriptError::at(&f.loc, format!("cannot open log file '{}': {e}", f.text)))

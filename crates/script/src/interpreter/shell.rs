@@ -10,6 +10,17 @@ impl Interpreter {
         let a: Vec<&str> = cmd.args().iter().map(|w| w.text.as_str()).collect();
         let rest = &a[1..];
         let warn = |out: &mut Output, what: String| out.warning(&what);
+        if self.safe {
+            if a[0] != "mkdir" {
+                return Err(cmd.error_at(
+                    0,
+                    "shell: --safe: refused (only 'shell mkdir' below the working directory runs)",
+                ));
+            }
+            for (k, d) in rest.iter().enumerate() {
+                self.check_write(cmd, k + 1, d)?;
+            }
+        }
         match a[0] {
             "cd" => {
                 if rest.len() != 1 {

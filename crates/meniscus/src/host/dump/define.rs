@@ -35,6 +35,7 @@ pub(super) fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         return Err(cmd.error_at(3, "dump: N must be positive"));
     }
     let file = cmd.words[5].text.clone();
+    crate::host::util::check_write(m.st.safe, cmd, 4, &file)?;
     let rest = &cmd.words[6..];
     let kind = match style.as_str() {
         "custom" | "vtu" => {

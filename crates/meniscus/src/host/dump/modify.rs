@@ -87,6 +87,7 @@ pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 }
                 used = 3;
             }
+            "format" => used = format(cmd, k, &mut d.kind)?,
             "time" => {
                 let y = crate::host::util::yes_no(cmd, k)?;
                 if let Kind::Custom { opts, .. } = &mut d.kind {
@@ -121,4 +122,76 @@ pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         _ => {}
     }
     Ok(())
+}
+
+/// `format line "F1 F2 ..."`, `format int F`, `format float F`, `format N F`, `format none`
+/// and the 2014 form `format "F1 F2 ..."` at word `k`; the number of words used.
+fn format(cmd: &Command, k: usize, kind: &mut Kind) -> Result<usize> {
+    let Kind::Custom { cols, opts, .. } = kind else {
+        return Err(cmd.error_at(k - 1, "dump_modify format: only custom dumps take formats"));
+    };
+    let what = cmd.words[k + 1].text.clone();
+    let check = |i: usize, f: &str| -> Result<String> {
+        lmp_script::format_f64(f, 1.0)
+            .map(|_| f.to_string())
+            .map_err(|e| cmd.error_at(i, format!("dump_modify format: '{f}': {e}")))
+    };
+    let fm = &mut opts.formats;
+    fm.apply = Some(apply);
+    let mut line = |i: usize, text: &str| -> Result<()> {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        if words.len() != cols.len() {
+            return Err(cmd.error_at(
+                i,
+                format!(
+                    "dump_modify format line: {} formats for {} columns",
+                    words.len(),
+                    cols.len()
+                ),
+            ));
+        }
+        fm.line = words.iter().map(|w| check(i, w)).collect::<Result<_>>()?;
+        Ok(())
+    };
+    match what.as_str() {
+        "none" => {
+            *fm = Default::default();
+            Ok(2)
+        }
+        "line" => {
+            let v = cmd.arg(k + 1, "format string")?.text.clone();
+            line(k + 1, &v)?;
+            Ok(3)
+        }
+        "int" | "float" => {
+            let v = check(k + 1, &cmd.arg(k + 1, "format string")?.text)?;
+            if what == "int" {
+                fm.int = Some(v);
+            } else {
+                fm.float = Some(v);
+            }
+            Ok(3)
+        }
+        w if w.chars().all(|c| c.is_ascii_digit()) => {
+            let n: usize = w.parse().unwrap_or(0);
+            if n < 1 || n > cols.len() {
+                return Err(cmd.error_at(
+                    k,
+                    format!("dump_modify format: column {w} is not in 1..{}", cols.len()),
+                ));
+            }
+            let v = check(k + 1, &cmd.arg(k + 1, "format string")?.text)?;
+            fm.column.push((n - 1, v));
+            Ok(3)
+        }
+        _ => {
+            line(k, &what)?;
+            Ok(2)
+        }
+    }
+}
+
+/// The formatter the dump writer applies (the formats were checked when given).
+fn apply(f: &str, x: f64) -> String {
+    lmp_script::format_f64(f, x).unwrap_or_else(|_| lmp_script::g15(x))
 }

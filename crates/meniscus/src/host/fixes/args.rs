@@ -79,6 +79,7 @@ impl Args<'_> {
     /// Opens the output file `path` named at argument `i`.
     pub fn open(&self, i: usize, path: &str, append: bool) -> Result<BufWriter<File>> {
         let cmd = self.cmd;
+        crate::host::util::check_write(self.st.safe, cmd, i, path)?;
         let f = std::fs::OpenOptions::new()
             .create(true)
             .write(true)

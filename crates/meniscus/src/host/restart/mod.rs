@@ -104,7 +104,7 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
                     ),
                 ));
             }
-            let file = checked_name(cmd, 0)?;
+            let file = checked_name(cmd, 0, m.st.safe)?;
             let fresh = m.st.fresh;
             let sim = need_sim(&mut m.sim, cmd)?;
             write_file(&file, sim, &m.st, &m.st.hfixes, fresh)
@@ -114,8 +114,9 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     }
 }
 
-fn checked_name(cmd: &Command, i: usize) -> Result<String> {
+fn checked_name(cmd: &Command, i: usize, safe: bool) -> Result<String> {
     let name = cmd.arg(i, "file name")?.text.clone();
+    crate::host::util::check_write(safe, cmd, i, &name)?;
     if name.contains('%') {
         return Err(cmd.error_at(
             i,
@@ -141,7 +142,7 @@ fn restart(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     }
     cmd.expect_args(2, 3)?;
     let files: Vec<String> = (1..cmd.words.len() - 1)
-        .map(|i| checked_name(cmd, i))
+        .map(|i| checked_name(cmd, i, m.st.safe))
         .collect::<Result<_>>()?;
     if files.len() == 2 && files.iter().any(|f| f.contains('*')) {
         return Err(cmd.error_at(
@@ -292,7 +293,7 @@ fn read_restart(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Re
             "read_restart command after the simulation box is defined",
         ));
     }
-    let name = checked_name(cmd, 0)?;
+    let name = checked_name(cmd, 0, false)?;
     let path = resolve(cmd, &name)?;
     let shown = path.display().to_string();
     let file = std::fs::File::open(&path)
