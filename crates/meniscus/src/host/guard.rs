@@ -149,6 +149,49 @@ pub fn check_types(cmd: &Command, ntypes: f64) -> Result<()> {
     )
 }
 
+/// Bytes of a particle without its neighbour row, and of one neighbour entry (the two
+/// measurements of the module notes solved for both).
+const BYTES_BASE: f64 = 580.0;
+const BYTES_PER_NEIGHBOUR: f64 = 9.0;
+
+/// Refuses a run whose ghosts and neighbour rows would not fit: a list range (largest cutoff
+/// plus skin) far beyond the particle spacing or the box makes every particle a neighbour
+/// of every other and of many periodic images.
+pub fn check_run(cmd: &Command, sim: &sph::Simulation, skin: Option<f64>) -> Result<()> {
+    let rc = sim.forcefield.as_ref().map_or(0.0, |f| f.max_cutoff());
+    let r = rc + skin.filter(|s| *s > 0.0).unwrap_or(0.1 * rc);
+    let n = sim.particles.n_local() as f64;
+    let d = &sim.domain;
+    let len = d.length();
+    let (mut vol, mut grown) = (1.0, 1.0);
+    for a in 0..d.dim {
+        vol *= len[a];
+        grown *= if d.periodic(a) { len[a] + 2.0 * r } else { len[a] };
+    }
+    if !(n > 0.0 && vol > 0.0 && r.is_finite()) {
+        return Ok(());
+    }
+    let density = n / vol;
+    let ghosts = density * (grown - vol);
+    let ball = if d.dim == 2 {
+        std::f64::consts::PI * r * r
+    } else {
+        4.0 / 3.0 * std::f64::consts::PI * r * r * r
+    };
+    let neighbours = (density * ball).min(n + ghosts);
+    let bytes = (n + ghosts) * BYTES_BASE + n * neighbours * BYTES_PER_NEIGHBOUR;
+    check_bytes(
+        cmd,
+        &format!(
+            "the neighbour lists (range {}, about {} ghosts and {} neighbours a particle)",
+            lmp_script::g15(r),
+            count(ghosts.round()),
+            count(neighbours.round())
+        ),
+        bytes,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

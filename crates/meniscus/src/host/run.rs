@@ -267,6 +267,9 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
     let step0 = super::need_sim(&mut m.sim, cmd)?.step;
     let o = parse(cmd, step0)?;
     pair::check(m).map_err(|e| ScriptError::at(cmd.loc(), format!("run: {e}")))?;
+    if let Some(sim) = &m.sim {
+        super::guard::check_run(cmd, sim, m.st.skin)?;
+    }
     super::restart::before_run(m);
     let chunk = o.every.as_ref().map_or(o.n.max(1), |(mm, _)| *mm);
     let mut left = o.n;

@@ -186,6 +186,12 @@ fn image(m: &Meniscus, cmd: &Command, rest: &[lmp_script::Word]) -> Result<Kind>
                 if !(w >= 1.0 && h >= 1.0) {
                     return Err(cmd.error_at(k, "dump image size: must be at least 1x1"));
                 }
+                // the renderer keeps about 8 bytes a pixel (colour and depth)
+                crate::host::guard::check_bytes(
+                    cmd,
+                    &format!("the buffers of a {w}x{h} image"),
+                    w * h * 8.0,
+                )?;
                 opts.width = w as usize;
                 opts.height = h as usize;
                 2

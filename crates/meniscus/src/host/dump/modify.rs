@@ -33,6 +33,10 @@ pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             }
             "pad" => {
                 let p = cmd.i64_arg(k, "pad")?.max(0) as usize;
+                // a step (u64) has at most 20 digits; more is only a huge file name
+                if p > 20 {
+                    return Err(cmd.error_at(k, format!("dump_modify pad: must be at most 20, found {p}")));
+                }
                 match &mut d.kind {
                     Kind::Custom { opts, .. } => opts.pad = p,
                     Kind::Xyz { opts, .. } => opts.pad = p,
@@ -71,6 +75,9 @@ pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 })?;
                 if let Kind::Image(i) = &mut d.kind {
                     if let Ok(t) = v.parse::<usize>() {
+                        if t == 0 {
+                            return Err(cmd.error_at(k, "dump_modify acolor: types start at 1"));
+                        }
                         while i.opts.type_colors.len() < t {
                             let n = i.opts.type_colors.len() as i64 + 1;
                             i.opts.type_colors.push(meniscus_io::lammps_type_color(n));
