@@ -80,8 +80,13 @@ pub struct ColumnFormats {
 // by the formats and whether a formatter is set (function addresses are not comparable)
 impl PartialEq for ColumnFormats {
     fn eq(&self, o: &Self) -> bool {
-        (&self.line, &self.int, &self.float, &self.column, self.apply.is_some())
-            == (&o.line, &o.int, &o.float, &o.column, o.apply.is_some())
+        (
+            &self.line,
+            &self.int,
+            &self.float,
+            &self.column,
+            self.apply.is_some(),
+        ) == (&o.line, &o.int, &o.float, &o.column, o.apply.is_some())
     }
 }
 

@@ -38,10 +38,48 @@ impl Rng {
 /// Words that break parsers: limits of numbers, the language's special characters, empty
 /// and unterminated things.
 const NASTY: &[&str] = &[
-    "0", "-0", "-1", "1e308", "-1e308", "1e-320", "nan", "inf", "-inf", "2147483648",
-    "18446744073709551616", "99999999999", "1e10", "0.0000001", "\"\"", "\"", "'", "\"\"\"",
-    "${", "${x", "$(", "$(1/0)", "$(v_undefined)", "$x", "&", "#", "%", "*", "**", "1*", "*2",
-    "v_", "c_", "f_", "NULL", "INF", "EDGE", "\u{0}", "\u{ff}", "é", "x y", "1 2 3",
+    "0",
+    "-0",
+    "-1",
+    "1e308",
+    "-1e308",
+    "1e-320",
+    "nan",
+    "inf",
+    "-inf",
+    "2147483648",
+    "18446744073709551616",
+    "99999999999",
+    "1e10",
+    "0.0000001",
+    "\"\"",
+    "\"",
+    "'",
+    "\"\"\"",
+    "${",
+    "${x",
+    "$(",
+    "$(1/0)",
+    "$(v_undefined)",
+    "$x",
+    "&",
+    "#",
+    "%",
+    "*",
+    "**",
+    "1*",
+    "*2",
+    "v_",
+    "c_",
+    "f_",
+    "NULL",
+    "INF",
+    "EDGE",
+    "\u{0}",
+    "\u{ff}",
+    "é",
+    "x y",
+    "1 2 3",
 ];
 
 /// One mutant of `src`, with words and lines borrowed from `pool` (all the corpus).
@@ -155,8 +193,12 @@ fn run(bin: &Path, dir: &Path, script: &str, limit: Duration, mem: u64) -> (Clas
         .arg("--")
         .arg(bin)
         .args(["-in", "fuzz.lmp", "-log", "none", "--threads", "1"])
-        .args(["-var", "nx", "8", "-var", "ny", "6", "-var", "t_end", "0.002"])
-        .args(["-var", "ndim", "2", "-var", "image", "none", "-var", "dname", "out"])
+        .args([
+            "-var", "nx", "8", "-var", "ny", "6", "-var", "t_end", "0.002",
+        ])
+        .args([
+            "-var", "ndim", "2", "-var", "image", "none", "-var", "dname", "out",
+        ])
         .current_dir(dir)
         .stdin(Stdio::null())
         .stdout(Stdio::null())

@@ -123,7 +123,12 @@ pub fn check_particles(cmd: &Command, new: f64, existing: usize, dim: usize) -> 
     let what = if existing == 0 {
         format!("{} {}", count(new), noun(new))
     } else {
-        format!("{} more {} ({} in all)", count(new), noun(new), count(total))
+        format!(
+            "{} more {} ({} in all)",
+            count(new),
+            noun(new),
+            count(total)
+        )
     };
     check_bytes(cmd, &what, total * bytes_per_particle(dim))?;
     if !(total <= MAX_PARTICLES) {
@@ -166,7 +171,11 @@ pub fn check_run(cmd: &Command, sim: &sph::Simulation, skin: Option<f64>) -> Res
     let (mut vol, mut grown) = (1.0, 1.0);
     for a in 0..d.dim {
         vol *= len[a];
-        grown *= if d.periodic(a) { len[a] + 2.0 * r } else { len[a] };
+        grown *= if d.periodic(a) {
+            len[a] + 2.0 * r
+        } else {
+            len[a]
+        };
     }
     if !(n > 0.0 && vol > 0.0 && r.is_finite()) {
         return Ok(());

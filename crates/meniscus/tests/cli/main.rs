@@ -1,11 +1,13 @@
 //! Tests of the `meniscus` program: scripts run through the real binary in temporary
 //! directories.
 
+mod bad_input;
 mod commands_doc;
 mod common;
 mod current_names;
 mod errors;
 mod examples;
+mod guards;
 mod restart;
 mod runs;
 mod tools;

@@ -35,7 +35,9 @@ pub(super) fn modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 let p = cmd.i64_arg(k, "pad")?.max(0) as usize;
                 // a step (u64) has at most 20 digits; more is only a huge file name
                 if p > 20 {
-                    return Err(cmd.error_at(k, format!("dump_modify pad: must be at most 20, found {p}")));
+                    return Err(
+                        cmd.error_at(k, format!("dump_modify pad: must be at most 20, found {p}"))
+                    );
                 }
                 match &mut d.kind {
                     Kind::Custom { opts, .. } => opts.pad = p,
