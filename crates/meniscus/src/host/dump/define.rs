@@ -35,6 +35,7 @@ pub(super) fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         return Err(cmd.error_at(3, "dump: N must be positive"));
     }
     let file = cmd.words[5].text.clone();
+    crate::host::util::check_write(m.st.safe, cmd, 4, &file)?;
     let rest = &cmd.words[6..];
     let kind = match style.as_str() {
         "custom" | "vtu" => {
@@ -185,6 +186,12 @@ fn image(m: &Meniscus, cmd: &Command, rest: &[lmp_script::Word]) -> Result<Kind>
                 if !(w >= 1.0 && h >= 1.0) {
                     return Err(cmd.error_at(k, "dump image size: must be at least 1x1"));
                 }
+                // the renderer keeps about 8 bytes a pixel (colour and depth)
+                crate::host::guard::check_bytes(
+                    cmd,
+                    &format!("the buffers of a {w}x{h} image"),
+                    w * h * 8.0,
+                )?;
                 opts.width = w as usize;
                 opts.height = h as usize;
                 2
