@@ -42,6 +42,7 @@ impl sph::Hooks for StepHooks<'_> {
             dt: view.dt,
             groups: view.groups,
             fixes: &[],
+            outputs: &[],
             type_mass: &self.type_mass,
             per_type_mass: self.per_type_mass,
             virial: None,

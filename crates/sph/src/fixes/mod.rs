@@ -115,6 +115,17 @@ pub enum Fix {
     PhaseChange(Box<phase_change::PhaseChange>),
 }
 
+/// What a fix gives to output (`f_ID`, `f_ID[i]`), as LAMMPS's fixes do: fix gravity's
+/// potential energy; setforce's total force on its particles before it set them; addforce's
+/// energy and the total force before it added. Set at each post-force application.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FixOutput {
+    /// The global scalar.
+    pub scalar: Option<f64>,
+    /// The global 3-vector.
+    pub vector: Option<[f64; 3]>,
+}
+
 /// A fix with its id and group.
 #[derive(Clone, Debug)]
 pub struct NamedFix {

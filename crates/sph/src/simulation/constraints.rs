@@ -3,8 +3,7 @@
 
 use super::{Hooks, Simulation};
 use crate::error::{Result, SphError};
-use crate::fixes::{Fix, MesoQuantity, Value};
-use rayon::prelude::*;
+use crate::fixes::{Fix, FixOutput, MesoQuantity, Value};
 
 impl Simulation {
     /// Evaluates a [`Value`] per owned particle into `self.buf`.
@@ -26,111 +25,28 @@ impl Simulation {
     pub(super) fn post_force(&mut self, hooks: &mut dyn Hooks) -> Result<()> {
         let n = self.particles.n_local();
         let fixes = std::mem::take(&mut self.fixes);
+        self.fix_out.resize(fixes.len(), FixOutput::default());
         let res = (|| {
             for (k, nf) in fixes.iter().enumerate() {
                 let g = nf.group;
                 match &nf.fix {
                     Fix::SetForce { f, region } => {
-                        // constant components (walls held by `setforce 0 0 0`): one pass
-                        let consts = f.map(|c| match c {
-                            Some(Value::Const(v)) => Ok(Some(v)),
-                            None => Ok(None),
-                            Some(Value::Field(_)) => Err(()),
-                        });
-                        if consts.iter().all(|c| c.is_ok()) {
-                            let c = consts.map(|c| c.unwrap_or(None));
-                            if region.is_none() {
-                                // the group's particles change only with the list (a rebuild
-                                // sorts them, a run's set-up rebuilds): a list of them per
-                                // list generation instead of a sweep over every particle
-                                let gen = self.nlist.generation;
-                                let (lists, p) = (&mut self.fix_lists, &mut self.particles);
-                                lists.resize_with(fixes.len(), Default::default);
-                                let (lgen, list) = &mut lists[k];
-                                if *lgen != Some((gen, n)) {
-                                    list.clear();
-                                    list.extend(
-                                        (0..n as u32).filter(|&i| p.mask[i as usize] & g != 0),
-                                    );
-                                    *lgen = Some((gen, n));
-                                }
-                                for &i in list.iter() {
-                                    let f = &mut p.f[i as usize];
-                                    for (a, v) in c.iter().enumerate() {
-                                        if let Some(v) = v {
-                                            f[a] = *v;
-                                        }
-                                    }
-                                }
-                                continue;
-                            }
-                            let p = &mut self.particles;
-                            let (mask, x) = (&p.mask, &p.x);
-                            p.f[..n].par_iter_mut().enumerate().for_each(|(i, f)| {
-                                if mask[i] & g != 0
-                                    && region.as_ref().is_none_or(|r| r.selects(x[i]))
-                                {
-                                    for (a, v) in c.iter().enumerate() {
-                                        if let Some(v) = v {
-                                            f[a] = *v;
-                                        }
-                                    }
-                                }
-                            });
-                            continue;
-                        }
-                        for (a, comp) in f.iter().enumerate() {
-                            let Some(v) = comp else { continue };
-                            self.eval_value(*v, hooks)?;
-                            let p = &mut self.particles;
-                            for i in 0..n {
-                                if p.mask[i] & g != 0
-                                    && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
-                                {
-                                    p.f[i][a] = self.buf[i];
-                                }
-                            }
-                        }
+                        let before = self.set_force(k, fixes.len(), g, f, region, hooks)?;
+                        self.fix_out[k].vector = Some(before.to_array());
                     }
                     Fix::AddForce { f, region } => {
-                        for (a, v) in f.iter().enumerate() {
-                            if *v == Value::Const(0.0) {
-                                continue;
-                            }
-                            self.eval_value(*v, hooks)?;
-                            let p = &mut self.particles;
-                            for i in 0..n {
-                                if p.mask[i] & g != 0
-                                    && region.as_ref().is_none_or(|r| r.selects(p.x[i]))
-                                {
-                                    p.f[i][a] += self.buf[i];
-                                }
-                            }
-                        }
+                        let (energy, before) = self.add_force(g, f, region, hooks)?;
+                        self.fix_out[k] = FixOutput {
+                            scalar: Some(energy),
+                            vector: Some(before.to_array()),
+                        };
                     }
                     Fix::Gravity {
                         magnitude,
                         direction,
                     } => {
-                        let dir = direction.normalize_or_zero();
-                        if let Value::Const(gm) = magnitude {
-                            // a constant g: no per-particle buffer
-                            let p = &mut self.particles;
-                            let (mask, mass) = (&p.mask, &p.mass);
-                            p.f[..n].par_iter_mut().enumerate().for_each(|(i, f)| {
-                                if mask[i] & g != 0 {
-                                    *f += mass[i] * gm * dir;
-                                }
-                            });
-                            continue;
-                        }
-                        self.eval_value(*magnitude, hooks)?;
-                        let p = &mut self.particles;
-                        for i in 0..n {
-                            if p.mask[i] & g != 0 {
-                                p.f[i] += p.mass[i] * self.buf[i] * dir;
-                            }
-                        }
+                        let e = self.gravity(g, *magnitude, *direction, hooks)?;
+                        self.fix_out[k].scalar = Some(e);
                     }
                     Fix::Enforce2d => {
                         let p = &mut self.particles;

@@ -11,6 +11,7 @@
 
 mod blow_up;
 mod constraints;
+mod force_fixes;
 mod forces;
 mod integrate;
 mod neighbours;
@@ -21,7 +22,7 @@ pub use restart::{FullState, Resume};
 
 use crate::domain::Domain;
 use crate::error::{Result, SphError};
-use crate::fixes::{Fix, NamedFix};
+use crate::fixes::{Fix, FixOutput, NamedFix};
 use crate::groups::Groups;
 use crate::halo::{Halo, PeriodicHalo};
 use crate::interactions::ForceField;
@@ -201,6 +202,8 @@ pub struct Simulation {
     /// Per fix (by position): the owned particles of its group, for the list generation and
     /// particle count given (`fix setforce` with constant components; see `post_force`).
     fix_lists: Vec<FixList>,
+    /// Per fix (by position): what it gives to output, from its last application.
+    fix_out: Vec<FixOutput>,
     last_good: Option<Snapshot>,
     next_id: u64,
     ready: bool,
@@ -290,6 +293,7 @@ impl Simulation {
             fscratch: FusedScratch::default(),
             buf: Vec::new(),
             fix_lists: Vec::new(),
+            fix_out: Vec::new(),
             last_good: None,
             next_id: 1,
             ready: false,
@@ -364,8 +368,11 @@ impl Simulation {
             // the reference acts first on the step after the one it is defined at
             pc.state.next_step.get_or_insert(self.step + 1);
         }
-        if let Some(old) = self.fixes.iter_mut().find(|o| o.id == f.id) {
-            *old = f;
+        if let Some(k) = self.fixes.iter().position(|o| o.id == f.id) {
+            self.fixes[k] = f;
+            if let Some(o) = self.fix_out.get_mut(k) {
+                *o = FixOutput::default();
+            }
         } else {
             self.fixes.push(f);
         }
@@ -373,9 +380,20 @@ impl Simulation {
 
     /// Removes fix `id`; false when there is none.
     pub fn remove_fix(&mut self, id: &str) -> bool {
-        let n = self.fixes.len();
-        self.fixes.retain(|f| f.id != id);
-        self.fixes.len() != n
+        let Some(k) = self.fixes.iter().position(|f| f.id == id) else {
+            return false;
+        };
+        self.fixes.remove(k);
+        if k < self.fix_out.len() {
+            self.fix_out.remove(k);
+        }
+        true
+    }
+
+    /// What each fix (by position in [`Simulation::fixes`]) gave to output at its last
+    /// application; shorter than the fixes, or default, where a fix gave nothing yet.
+    pub fn fix_outputs(&self) -> &[FixOutput] {
+        &self.fix_out
     }
 
     /// A read-only view of the state, as the hooks get it.

@@ -136,7 +136,7 @@ impl Simulation {
 
     /// The set-up of a continuation: lists from the positions of their last build, in the
     /// stored particle order; stored forces and rates kept.
-    pub(super) fn resume_setup(&mut self, r: Resume, _hooks: &mut dyn Hooks) -> Result<()> {
+    pub(super) fn resume_setup(&mut self, r: Resume, hooks: &mut dyn Hooks) -> Result<()> {
         self.validate()?;
         if let Some(ff) = self.forcefield.as_mut() {
             ff.detect_rigid_walls(&self.fixes, &self.particles);
@@ -175,6 +175,7 @@ impl Simulation {
             de: r.zero_de,
         };
         self.virial = r.virial.map(|v| (self.step, v));
+        self.gravity_energies(hooks)?;
         self.ready = true;
         self.check_blow_up(None)?;
         if self.snapshot_every > 0 {

@@ -1,7 +1,7 @@
 //! [`Data`]: the read-only view of the engine state that formulas and outputs read.
 
 use sph::groups::Groups;
-use sph::{Domain, NamedFix, Particles, Simulation};
+use sph::{Domain, FixOutput, NamedFix, Particles, Simulation};
 
 /// A read-only view of what formulas may ask about.
 #[derive(Clone, Copy)]
@@ -20,6 +20,8 @@ pub struct Data<'a> {
     pub groups: &'a Groups,
     /// Engine fixes (for `f_ID` of dt/reset).
     pub fixes: &'a [NamedFix],
+    /// What the engine fixes gave to output (by position in `fixes`).
+    pub outputs: &'a [FixOutput],
     /// Per-type masses.
     pub type_mass: &'a [Option<f64>],
     /// atom_style meso.
@@ -39,6 +41,7 @@ impl<'a> Data<'a> {
             dt: s.dt,
             groups: &s.groups,
             fixes: &s.fixes,
+            outputs: s.fix_outputs(),
             type_mass: &s.type_mass,
             per_type_mass: s.per_type_mass,
             virial: s.virial().filter(|v| v.0 == s.step).map(|v| v.1),

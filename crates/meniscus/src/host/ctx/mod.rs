@@ -12,7 +12,7 @@ pub use data::Data;
 
 use super::State;
 use lmp_script::{Command, Interpreter, RefKind, Result, ScriptError, Style, Value};
-use sph::{Fix, NamedFix};
+use sph::Fix;
 
 /// Formula context: a view of the engine state plus the session state.
 pub struct Ctx<'a> {
@@ -115,6 +115,9 @@ impl<'a> Ctx<'a> {
             let id = rest.split('[').next().unwrap_or(rest);
             return self.st.compute(id).is_some_and(|c| c.extensive());
         }
+        if let Some(rest) = kw.strip_prefix("f_") {
+            return self.fix_extensive(rest);
+        }
         matches!(
             kw,
             "ke" | "pe" | "etotal" | "enthalpy" | "evdwl" | "ecoul" | "epair" | "emol" | "elong"
@@ -138,16 +141,62 @@ impl<'a> Ctx<'a> {
             )));
         }
         let d = self.d()?;
-        match d.fixes.iter().find(|f| f.id == id) {
-            Some(NamedFix {
-                fix: Fix::DtReset { last_change, .. },
-                ..
-            }) if index.is_empty() => Ok(Value::Scalar(*last_change as f64)),
-            Some(_) => Err(ScriptError::new(format!(
-                "fix '{id}' has no value to use in a formula"
-            ))),
-            None => Err(ScriptError::new(format!("fix '{id}' does not exist"))),
+        let Some(k) = d.fixes.iter().position(|f| f.id == id) else {
+            return Err(ScriptError::new(format!("fix '{id}' does not exist")));
+        };
+        if let Fix::DtReset { last_change, .. } = d.fixes[k].fix {
+            return match index {
+                [] => Ok(Value::Scalar(last_change as f64)),
+                _ => Err(ScriptError::new(format!(
+                    "fix '{id}' gives a scalar, not a vector: use f_{id}"
+                ))),
+            };
         }
+        let (scalar, vector) = match d.fixes[k].fix {
+            Fix::Gravity { .. } => (true, false),
+            Fix::SetForce { .. } => (false, true),
+            Fix::AddForce { .. } => (true, true),
+            _ => {
+                return Err(ScriptError::new(format!(
+                    "fix '{id}' has no value to use in a formula"
+                )))
+            }
+        };
+        let out = d.outputs.get(k).copied().unwrap_or_default();
+        let not_yet = || {
+            ScriptError::new(format!(
+                "fix '{id}' has not produced a value yet (its value is set during a run)"
+            ))
+        };
+        match index {
+            [] if scalar => out.scalar.map(Value::Scalar).ok_or_else(not_yet),
+            [] => Err(ScriptError::new(format!(
+                "fix '{id}' gives a vector: use f_{id}[I]"
+            ))),
+            [i] if vector && (1..=3).contains(i) => out
+                .vector
+                .map(|v| Value::Scalar(v[i - 1]))
+                .ok_or_else(not_yet),
+            [_] if vector => Err(ScriptError::new(format!("f_{id}: index out of range"))),
+            _ => Err(ScriptError::new(format!(
+                "fix '{id}' gives a scalar, not a vector: use f_{id}"
+            ))),
+        }
+    }
+
+    /// Whether `f_ID`/`f_ID[i]` is extensive: the energies and total forces of gravity,
+    /// setforce and addforce are (LAMMPS's extscalar/extvector).
+    fn fix_extensive(&self, rest: &str) -> bool {
+        let id = rest.split('[').next().unwrap_or(rest);
+        self.data.is_some_and(|d| {
+            d.fixes.iter().any(|f| {
+                f.id == id
+                    && matches!(
+                        f.fix,
+                        Fix::Gravity { .. } | Fix::SetForce { .. } | Fix::AddForce { .. }
+                    )
+            })
+        })
     }
 }
 
