@@ -29,7 +29,6 @@ pub mod util;
 
 use crate::commands::{self, Support};
 use lmp_script::{Command, Interpreter, RefKind, Result, ScriptError, Style, Value};
-use sph::lattice::Lattice;
 use sph::region::Shape;
 use sph::{Boundary, Simulation};
 use std::cell::RefCell;
@@ -116,7 +115,7 @@ pub struct State {
     /// `atom_style` (meso/multiphase when not given? no: an error at create_box).
     pub atom_style: Option<AtomStyle>,
     /// Current lattice; `None` is LAMMPS's `lattice none 1.0`.
-    pub lattice: Option<Lattice>,
+    pub lattice: Option<setup::AnyLattice>,
     /// Scale of `lattice none` (spacing used by `units lattice`).
     pub lattice_none_scale: f64,
     /// Regions by id.
@@ -273,9 +272,9 @@ impl Meniscus {
     fn dispatch(&mut self, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
         match cmd.name() {
             "units" | "dimension" | "boundary" | "atom_style" | "atom_modify" | "lattice"
-            | "region" | "create_box" | "create_atoms" | "mass" | "set" | "group" | "velocity"
-            | "displace_atoms" | "newton" | "processors" | "comm_modify" | "comm_style"
-            | "neighbor" | "neigh_modify" | "timestep" | "package" | "suffix"
+            | "region" | "create_box" | "create_atoms" | "delete_atoms" | "mass" | "set"
+            | "group" | "velocity" | "displace_atoms" | "newton" | "processors" | "comm_modify"
+            | "comm_style" | "neighbor" | "neigh_modify" | "timestep" | "package" | "suffix"
             | "reset_timestep" | "run_style" | "timer" => setup::execute(self, interp, cmd),
             "pair_style" | "pair_coeff" => pair::execute(self, cmd),
             "fix" | "unfix" => fixes::execute(self, interp, cmd),

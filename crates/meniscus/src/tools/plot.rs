@@ -28,9 +28,14 @@ pub struct Args {
     /// Ordinate label with its unit (default: the column names).
     #[arg(long)]
     ylabel: Option<String>,
-    /// Legend names for the ordinates, comma-separated (default: the column names).
+    /// Legend names for the ordinates, comma-separated (default: the column names); those
+    /// of the `--also` files follow.
     #[arg(long)]
     labels: Option<String>,
+    /// Another column file whose first two columns are one more series (data at other
+    /// abscissae, such as measurements); repeatable.
+    #[arg(long)]
+    also: Vec<PathBuf>,
 }
 
 /// A column by name or 1-based number: (name, values).
@@ -69,12 +74,22 @@ pub fn run(a: Args) -> Result<(), String> {
         Some(l) => l.split(',').map(|s| s.trim().to_string()).collect(),
         None => ys.iter().map(|(n, _)| n.clone()).collect(),
     };
+    let mut ys = ys;
+    let mut xs = vec![x; ys.len()];
+    for f in &a.also {
+        let name = f.display().to_string();
+        let t = read_columns(f).map_err(|e| e.to_string())?;
+        let (_, ax) = column(&t, "1", &name)?;
+        let (an, ay) = column(&t, "2", &name)?;
+        xs.push(ax);
+        ys.push((an, ay));
+    }
     let series: Vec<Series> = ys
         .iter()
         .enumerate()
         .map(|(k, (_, y))| Series {
             label: labels.get(k).map(|s| s.as_str()).unwrap_or(""),
-            x: &x,
+            x: &xs[k],
             y,
             color: None,
         })

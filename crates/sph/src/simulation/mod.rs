@@ -331,6 +331,19 @@ impl Simulation {
         self.ready = false;
     }
 
+    /// Renumbers the owned particles 1..=N in the order of their IDs (`delete_atoms`'s
+    /// `compress yes`); the next added particle gets N + 1.
+    pub fn compress_ids(&mut self) {
+        let n = self.particles.n_local();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| self.particles.id[i]);
+        for (k, &i) in order.iter().enumerate() {
+            self.particles.id[i] = k as u64 + 1;
+        }
+        self.next_id = n as u64 + 1;
+        self.ready = false;
+    }
+
     /// Marks the neighbour lists and ghosts stale (call after editing particles directly).
     pub fn invalidate(&mut self) {
         self.ready = false;

@@ -1,11 +1,11 @@
-//! `group`: region, type, id, subtract, union, intersect, delete, clear, empty.
+//! `group`: region, type, id, variable, subtract, union, intersect, delete, clear, empty.
 
 use super::say;
+use crate::host::ctx::{Ctx, Data};
 use crate::host::{engine_err, need_sim, Meniscus};
-use lmp_script::{parse_number, Command, Interpreter, Result};
+use lmp_script::{parse_number, Command, Interpreter, Result, VarStyle};
 
 pub(super) fn group(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Result<()> {
-    let _ = interp;
     cmd.expect_args(2, usize::MAX)?;
     let sim = need_sim(&mut m.sim, cmd)?;
     let name = cmd.words[1].text.clone();
@@ -108,7 +108,36 @@ pub(super) fn group(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -
                 })
                 .collect()
         }
-        "variable" | "molecule" | "include" | "dynamic" | "static" => {
+        "variable" => {
+            cmd.expect_args(3, 3)?;
+            let w = &cmd.words[3].text;
+            let name = w.strip_prefix("v_").unwrap_or(w);
+            match interp.variable_style(name) {
+                Some(VarStyle::Atom) => {}
+                Some(_) => {
+                    return Err(cmd.error_at(
+                        2,
+                        format!("group variable: '{name}' is not an atom-style variable"),
+                    ))
+                }
+                None => {
+                    return Err(cmd.error_at(
+                        2,
+                        format!("group variable: variable '{name}' does not exist"),
+                    ))
+                }
+            }
+            let sim = m.sim.as_ref().expect("checked");
+            let mut ctx = Ctx {
+                data: Some(Data::from_sim(sim)),
+                st: &m.st,
+            };
+            let v = interp
+                .atom_variable(name, &mut ctx)
+                .map_err(|e| e.or_at(cmd.loc()))?;
+            v.iter().map(|&x| x != 0.0).collect()
+        }
+        "molecule" | "include" | "dynamic" | "static" => {
             return Err(cmd.error_at(1, format!("group style '{style}' is not supported")))
         }
         o => return Err(cmd.error_at(1, format!("group: unknown style '{o}'"))),

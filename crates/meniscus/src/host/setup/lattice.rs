@@ -1,5 +1,6 @@
 //! `lattice` and `create_atoms`.
 
+use super::lattice_custom::{AnyLattice, CustomLattice};
 use super::{g, say};
 use crate::host::util::{type_range, Rng};
 use crate::host::{engine_err, Meniscus, Units};
@@ -21,35 +22,45 @@ pub(super) fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command)
         m.st.lattice_none_scale = scale;
         return Ok(());
     }
-    let style = LatticeStyle::from_name(name).ok_or_else(|| {
-        if matches!(name, "hcp" | "diamond" | "custom" | "sc2") {
-            cmd.error_at(
+    let custom = name == "custom";
+    let style = if custom {
+        None
+    } else {
+        Some(LatticeStyle::from_name(name).ok_or_else(|| {
+            if matches!(name, "hcp" | "diamond" | "sc2") {
+                cmd.error_at(
+                    0,
+                    format!(
+                        "lattice style '{name}' is a valid LAMMPS style that meniscus does not support"
+                    ),
+                )
+            } else {
+                cmd.error_at(0, format!("unknown lattice style '{name}'"))
+            }
+        })?)
+    };
+    if let Some(style) = style {
+        if style.is_2d() != (m.st.dim == 2) {
+            return Err(cmd.error_at(
                 0,
-                format!(
-                    "lattice style '{name}' is a valid LAMMPS style that meniscus does not support"
-                ),
-            )
-        } else {
-            cmd.error_at(0, format!("unknown lattice style '{name}'"))
+                format!("lattice style '{name}' does not fit dimension {}", m.st.dim),
+            ));
         }
-    })?;
-    if style.is_2d() != (m.st.dim == 2) {
-        return Err(cmd.error_at(
-            0,
-            format!("lattice style '{name}' does not fit dimension {}", m.st.dim),
-        ));
     }
-    let mut l = Lattice::new(style, scale, m.st.units == Units::Lj, m.st.dim);
+    let mut origin = [0.0; 3];
+    let mut edges = [DVec3::X, DVec3::Y, DVec3::Z];
+    let mut basis: Vec<DVec3> = Vec::new();
     let mut k = 3;
     while k < cmd.words.len() {
-        match cmd.words[k].text.as_str() {
+        let key = cmd.words[k].text.as_str();
+        match key {
             "origin" => {
-                for a in 0..3 {
+                for (a, o) in origin.iter_mut().enumerate() {
                     let v = cmd.f64_arg(k + a, "origin")?;
                     if !(0.0..1.0).contains(&v) {
                         return Err(cmd.error_at(k + a, "lattice origin: must be in [0, 1)"));
                     }
-                    l.origin[a] = v;
+                    *o = v;
                 }
                 k += 4;
             }
@@ -70,15 +81,72 @@ pub(super) fn lattice(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command)
                 }
                 k += 5;
             }
-            "spacing" | "a1" | "a2" | "a3" | "basis" | "triclinic/general" => {
+            "a1" | "a2" | "a3" | "basis" if !custom => {
                 return Err(cmd.error_at(
                     k - 1,
-                    format!("lattice keyword '{}' is not supported", cmd.words[k].text),
+                    format!("lattice: keyword '{key}' is only for lattice custom"),
                 ))
+            }
+            "a1" | "a2" | "a3" => {
+                let e = &mut edges[(key.as_bytes()[1] - b'1') as usize];
+                for a in 0..3 {
+                    e[a] = cmd.f64_arg(k + a, key)?;
+                }
+                k += 4;
+            }
+            "basis" => {
+                let mut b = DVec3::ZERO;
+                for a in 0..3 {
+                    let v = cmd.f64_arg(k + a, "basis")?;
+                    if !(0.0..1.0).contains(&v) {
+                        return Err(cmd.error_at(k + a, "lattice basis: must be in [0, 1)"));
+                    }
+                    b[a] = v;
+                }
+                basis.push(b);
+                k += 4;
+            }
+            "spacing" | "triclinic/general" => {
+                return Err(cmd.error_at(k - 1, format!("lattice keyword '{key}' is not supported")))
             }
             o => return Err(cmd.error_at(k - 1, format!("lattice: unknown keyword '{o}'"))),
         }
     }
+    let lj = m.st.units == Units::Lj;
+    let l = match style {
+        Some(style) => {
+            let mut l = Lattice::new(style, scale, lj, m.st.dim);
+            l.origin = origin;
+            AnyLattice::Style(l)
+        }
+        None => {
+            if basis.is_empty() {
+                return Err(cmd.error_at(0, "lattice custom: no basis atoms (add basis x y z)"));
+            }
+            if m.st.dim == 2
+                && (edges[0].z != 0.0
+                    || edges[1].z != 0.0
+                    || edges[2] != DVec3::Z
+                    || origin[2] != 0.0
+                    || basis.iter().any(|b| b.z != 0.0))
+            {
+                return Err(cmd.error_at(
+                    0,
+                    "lattice custom in 2-D: a1 and a2 in the xy plane, a3 = 0 0 1, basis and origin z = 0",
+                ));
+            }
+            let vol = edges[0].dot(edges[1].cross(edges[2]));
+            if !(vol > 0.0) {
+                return Err(cmd.error_at(
+                    0,
+                    "lattice custom: a1, a2, a3 must be a right-handed set (a1·(a2×a3) > 0)",
+                ));
+            }
+            let mut c = CustomLattice::new(scale, lj, m.st.dim, edges, basis);
+            c.origin = origin;
+            AnyLattice::Custom(c)
+        }
+    };
     let sp = l.spacing();
     say(
         interp,

@@ -1,16 +1,19 @@
 //! Set-up commands, one file per job: [`domain`] (units, dimension, boundary, atom_style,
 //! create_box), [`lattice`] (lattice, create_atoms), [`region`], [`set`] (set, mass),
-//! [`group`], [`velocity`] (velocity, displace_atoms). The run settings (timestep,
+//! [`group`], [`delete`] (delete_atoms), [`velocity`] (velocity, displace_atoms). The run settings (timestep,
 //! neighbor, reset_timestep, run_style) and the accepted no-ops are answered here.
 
+mod delete;
 mod domain;
 mod group;
 mod lattice;
+mod lattice_custom;
 mod region;
 mod set;
 mod velocity;
 
 pub use domain::make_sim;
+pub use lattice_custom::AnyLattice;
 
 use super::{need_sim, Meniscus};
 use lmp_script::{Command, Interpreter, Result, ScriptError};
@@ -29,6 +32,7 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
         "mass" => set::mass(m, cmd),
         "set" => set::set(m, interp, cmd),
         "group" => group::group(m, interp, cmd),
+        "delete_atoms" => delete::delete_atoms(m, interp, cmd),
         "velocity" => velocity::velocity(m, interp, cmd),
         "displace_atoms" => velocity::displace(m, cmd),
         "timestep" => {
