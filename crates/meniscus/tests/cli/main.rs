@@ -1,6 +1,7 @@
 //! Tests of the `meniscus` program: scripts run through the real binary in temporary
 //! directories.
 
+mod column;
 mod commands_doc;
 mod common;
 mod current_names;
