@@ -2,6 +2,7 @@
 //! directories.
 
 mod bad_input;
+mod column;
 mod commands_doc;
 mod common;
 mod current_names;
