@@ -155,12 +155,19 @@ impl Simulation {
                     }
                     let v = p.v[i].length();
                     let a = p.f[i].length() / p.mass[i];
+                    let mut dt_i = f64::INFINITY;
                     if v > 0.0 {
-                        dt = dt.min(*xmax / v);
+                        dt_i = dt_i.min(*xmax / v);
                     }
                     if a > 0.0 {
-                        dt = dt.min((2.0 * *xmax / a).sqrt());
+                        dt_i = dt_i.min((2.0 * *xmax / a).sqrt());
                     }
+                    // as LAMMPS: the move v·dt + ½a·dt² itself stays within xmax
+                    let moved = (p.v[i] * dt_i + p.f[i] * (0.5 * dt_i * dt_i / p.mass[i])).length();
+                    if dt_i.is_finite() && moved > *xmax {
+                        dt_i *= *xmax / moved;
+                    }
+                    dt = dt.min(dt_i);
                 }
                 if let Some(lo) = *dtmin {
                     dt = dt.max(lo);

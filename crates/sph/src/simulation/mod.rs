@@ -508,6 +508,7 @@ impl Simulation {
         self.virial_due = hooks.virial_due(self.step);
         self.compute_forces();
         self.post_force(hooks)?;
+        self.end_of_step_fixes(); // LAMMPS's fix dt/reset also resets the step at set-up
         self.check_blow_up(None)?;
         if self.snapshot_every > 0 {
             self.snapshot();
