@@ -1,0 +1,372 @@
+//! Parity with the reference program (lammps-sph-multiphase, revision 1fa89e125), whose
+//! single-phase numbers equal current LAMMPS's logs to every printed digit: short scripts of
+//! our own, written after the reference's examples, whose thermo must equal the reference's
+//! printed digits. The expected figures were produced by the reference built beside meniscus
+//! (serial `Makefile.serial` with `-O3 -std=gnu++98 -fpermissive`, the USER-SPH package, the
+//! STUBS MPI library) with `lmp_serial -in SCRIPT -log none`, SCRIPT the text of each test.
+//! docs/notes/lammps-parity.md is the journal of the comparison and of each deviation.
+//!
+//! Tolerance: none. Each value is compared with the reference's printed text (8 significant
+//! digits), so a test fails at the first digit that differs. Where a known difference keeps
+//! the digits apart, the test is ignored with the reason; the lead switches it on when the
+//! difference is removed or switched off.
+
+use crate::common::Run;
+
+/// The rows of the first thermo table of a run's output (the line after `Step ...` up to the
+/// first line that is not all numbers).
+fn thermo(stdout: &str) -> Vec<Vec<f64>> {
+    let mut rows = Vec::new();
+    let mut inside = false;
+    for line in stdout.lines() {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        if w.first() == Some(&"Step") {
+            inside = true;
+            continue;
+        }
+        if !inside || line.starts_with('[') {
+            continue;
+        }
+        match w
+            .iter()
+            .map(|x| x.parse::<f64>())
+            .collect::<Result<Vec<_>, _>>()
+        {
+            Ok(v) if !v.is_empty() => rows.push(v),
+            _ => break,
+        }
+    }
+    rows
+}
+
+/// Runs `script` and asserts that the thermo columns `cols` (0 is the step) of every row
+/// equal the reference's printed `want` (rows of all columns, as the reference prints them).
+/// Returns the run's standard output.
+fn assert_thermo(name: &str, script: &str, cols: &[usize], want: &str) -> String {
+    let out = Run::new(name).script(script).run(&[]);
+    out.ok();
+    let got = thermo(&out.stdout);
+    let want: Vec<Vec<f64>> = want
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(got.len(), want.len(), "thermo rows\n{}", out.stdout);
+    for (g, w) in got.iter().zip(&want) {
+        for &c in cols {
+            assert_eq!(
+                g[c], w[c],
+                "{name}: step {} column {c}: meniscus {} reference {}\n{}",
+                w[0], g[c], w[c], out.stdout
+            );
+        }
+    }
+    out.stdout
+}
+
+/// The particles each `create_atoms` reports.
+fn created(stdout: &str) -> Vec<usize> {
+    stdout
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("Created "))
+        .filter_map(|l| l.strip_suffix(" atoms"))
+        .filter_map(|n| n.parse().ok())
+        .collect()
+}
+
+const HEAT: &str = "\
+# conduction between a hot and a cold half of a 2-D strip (Brookshaw Laplacian)
+dimension       2
+units           si
+atom_style      meso
+boundary        f p p
+lattice         sq 0.01
+region          box block 0 40 0 6 -0.05 0.05
+create_box      1 box
+create_atoms    1 box
+mass            1 1.0e-5
+region          cold block EDGE 19.9 EDGE EDGE EDGE EDGE
+set             group all meso_e 2.0
+set             region cold meso_e 1.0
+set             group all meso_rho 0.1
+group           cold region cold
+pair_style      sph/heatconduction
+pair_coeff      1 1 1.0e-4 2.0e-2
+compute         e all meso_e/atom
+compute         ecold cold reduce sum c_e
+compute         etot all reduce sum c_e
+thermo          20
+thermo_style    custom step c_ecold c_etot
+neighbor        0.2e-2 bin
+fix             hold all meso/stationary
+timestep        0.025
+run             100
+";
+
+/// The heat-conduction example's physics (fixed ends, a periodic width): the energy that
+/// crosses into the cold half, step by step, to the reference's digits; 240 particles.
+#[test]
+fn heat_conduction_strip_gives_the_reference_digits() {
+    assert_thermo(
+        "parity_heat",
+        HEAT,
+        &[0, 1, 2],
+        "
+           0          120          360
+          20    122.04927          360
+          40    123.16841          360
+          60    123.98279          360
+          80    124.65341          360
+         100    125.23769          360",
+    );
+}
+
+const DAM: &str = "\
+# a small water column collapsing under gravity between fixed walls, variable time step
+dimension       2
+units           lj
+atom_style      meso
+boundary        f f p
+region          box block 0 1.0 0 0.8 -0.001 0.001 units box
+create_box      2 box
+lattice         sq 2500
+region          water block 0.07 0.4 0.07 0.5 EDGE EDGE units box
+create_atoms    1 region water
+region          inner block 0.05 0.95 0.05 EDGE EDGE EDGE side out units box
+create_atoms    2 region inner
+mass            1 0.4
+mass            2 0.4
+set             group all meso_rho 1000.0
+group           water type 1
+group           walls type 2
+pair_style      hybrid/overlay sph/rhosum 1 sph/taitwater
+pair_coeff      * * sph/taitwater 1000.0 10.0 1.0 0.05
+pair_coeff      1 1 sph/rhosum 0.05
+fix             g water gravity -9.81 vector 0 1 0
+fix             flat all enforce2d
+compute         e all meso_e/atom
+compute         esum all reduce sum c_e
+fix             dt all dt/reset 1 NULL 0.0005 0.0002 units box
+fix             move water meso
+fix             hold walls meso/stationary
+thermo          20
+thermo_style    custom step ke c_esum press time dt
+thermo_modify   norm no
+neighbor        0.01 bin
+neigh_modify    every 1 delay 0 check yes
+run             100
+";
+
+/// The water_collapse example's physics (Tait water summed density, stationary walls,
+/// gravity, `fix dt/reset` from the first step): every column to the reference's digits.
+#[test]
+fn dam_break_with_a_variable_step_gives_the_reference_digits() {
+    let stdout = assert_thermo(
+        "parity_dam",
+        DAM,
+        &[0, 1, 2, 3, 4, 5],
+        "
+           0            0            0   -537.53738            0       0.0005
+          20    7.5091355   -7.4661947   -224.09296 0.0033169505 0.00011554591
+          40    5.7200214   -5.4860695   -129.24198 0.0056800296 0.00012755956
+          60    3.8688881    -3.266507   -44.914746 0.0086637524 0.00018189195
+          80    3.8387339     -2.38397    7.1493535  0.013340588 0.00030069123
+         100    5.2309269   -1.9339384    27.897521  0.020192222 0.00036524221",
+    );
+    assert_eq!(created(&stdout), [374, 335]);
+}
+
+const SHOCK: &str = "\
+# a 2-D ideal-gas Riemann problem: one type, uniform density, pressure 1 | 0.25
+atom_style      meso
+dimension       2
+boundary        s p p
+region          box block -40 60 -4 4 -0.1 0.1 units box
+create_box      1 box
+lattice         sq 1.0
+create_atoms    1 box
+mass            1 1
+region          high block EDGE 0.0 EDGE EDGE EDGE EDGE units box
+set             group all meso_e 0.625
+set             region high meso_e 2.5
+set             group all meso_rho 1.0
+pair_style      hybrid/overlay sph/rhosum 1 sph/idealgas
+pair_coeff      * * sph/rhosum 4.0
+pair_coeff      * * sph/idealgas 0.75 4.0
+compute         e all meso_e/atom
+compute         esum all reduce sum c_e
+compute         ke all ke
+variable        etot equal c_ke+c_esum
+neighbor        0.5 bin
+neigh_modify    every 5 delay 0 check yes
+thermo          10
+thermo_style    custom step c_ke c_esum v_etot press
+thermo_modify   norm no
+fix             move all meso
+fix             line all setforce NULL 0.0 0.0
+timestep        0.05
+run             40
+";
+
+/// The reference's thermo of [`SHOCK`].
+const SHOCK_WANT: &str = "
+           0            0         1120         1120   0.55743437
+          10   0.83167314    1119.1682    1119.9999   0.55888499
+          20     3.156938    1116.8427    1119.9996   0.55899146
+          30     6.515884    1113.4834    1119.9993   0.55926708
+          40    10.339168    1109.6598     1119.999   0.55832597";
+
+/// The shock-tube example's set-up: the particles on the shrink-wrapped ends, the summed
+/// density, the ideal-gas pressure and its pair virial at step 0.
+#[test]
+fn shock_tube_step_zero_gives_the_reference_digits() {
+    let out = Run::new("parity_shock0").script(SHOCK).run(&[]);
+    out.ok();
+    assert_eq!(created(&out.stdout), [808]);
+    let got = thermo(&out.stdout);
+    assert_eq!(got[0], [0.0, 0.0, 1120.0, 1120.0, 0.55743437]);
+}
+
+/// The whole short run. Differs by the artificial viscosity's sound speed (meniscus
+/// √(γ(γ−1)u), the reference √((γ−1)u)): ke 2.5e-3 apart at step 40; and `press` (1.6e-3)
+/// by the neighbour schedule, whose rebuilds move the shrink-wrapped faces and so the volume.
+/// With both as the reference, every digit agrees (docs/notes/lammps-parity.md).
+#[test]
+#[ignore = "the ideal-gas sound speed and the neighbour schedule (neigh_modify every 5 check yes) differ from the reference's on purpose; switch on with the LAMMPS-arithmetic switch"]
+fn shock_tube_run_gives_the_reference_digits() {
+    assert_thermo("parity_shock", SHOCK, &[0, 1, 2, 3, 4], SHOCK_WANT);
+}
+
+const POISEUILLE: &str = "\
+# body-force driven channel flow, the force reversed in the upper half (periodic box)
+dimension       2
+units           si
+atom_style      meso/multiphase
+boundary        p p p
+region          box block 0 5e-4 0 2e-3 0 1e-4 units box
+create_box      1 box
+lattice         sq 1e-4 origin 0.5 0.5 0.0
+create_atoms    1 region box
+set             group all meso_rho 1000
+set             group all mass 1e-5
+fix             move all meso
+neighbor        0 bin
+neigh_modify    delay 0 every 1
+pair_style      hybrid/overlay sph/rhosum/multiphase 1 sph/taitwater/multiphase
+pair_coeff      * * sph/taitwater/multiphase 1000 1.25e-4 1e-3 1.0 3e-4 0.0
+pair_coeff      * * sph/rhosum/multiphase 3e-4
+timestep        1e-3
+variable        fx atom mass*1e-4*((y<1e-3)-(y>1e-3))
+fix             drive all addforce v_fx 0.0 0.0
+fix             flat all enforce2d
+thermo          50
+thermo_style    custom step ke press
+run             200
+";
+
+/// The reference's thermo of [`POISEUILLE`].
+const POISEUILLE_WANT: &str = "
+           0            0 1.5636537e-05
+          50 6.4777864e-15 1.5642909e-05
+         100 1.6744254e-14 1.565314e-05
+         150 2.5433316e-14 1.5661767e-05
+         200 3.1667484e-14 1.5667921e-05";
+
+/// The Poiseuille example's flow (multiphase summed density and Tait pressure, Morris-type
+/// viscosity, a body force): the kinetic energy to the reference's digits; 100 particles.
+#[test]
+fn poiseuille_kinetic_energy_gives_the_reference_digits() {
+    let stdout = assert_thermo("parity_poiseuille", POISEUILLE, &[0, 1], POISEUILLE_WANT);
+    assert_eq!(created(&stdout), [100]);
+}
+
+/// `press` differs from the first step on (1.2e-5 of it): meniscus's ghosts carry the density
+/// summed this step, the reference's `sph/rhosum/multiphase` forwards none (with the
+/// reference's ghost densities step 0 agrees to every digit); the later steps' remainder
+/// grows with the flow (the reference's virial, summed as f·r over owned and ghost particles,
+/// presumably takes in the viscous force, which meniscus leaves out).
+#[test]
+#[ignore = "ghost densities of the current step and the viscous part of the reference's virial (docs/notes/lammps-parity.md)"]
+fn poiseuille_pressure_gives_the_reference_digits() {
+    assert_thermo(
+        "parity_poiseuille_p",
+        POISEUILLE,
+        &[0, 1, 2],
+        POISEUILLE_WANT,
+    );
+}
+
+const CAVITY: &str = "\
+# a lid-driven square cavity: fluid, still walls, a lid strip moved at constant speed
+dimension       2
+units           si
+atom_style      meso
+boundary        f f p
+region          box block -0.1e-3 0.55e-3 -0.1e-3 0.6e-3 -1e-6 1e-6 units box
+create_box      3 box
+region          fluid block 0.0001e-3 0.4999e-3 0.0001e-3 0.4999e-3 EDGE EDGE side in units box
+lattice         sq 0.025e-3
+create_atoms    1 region fluid
+region          walls block 0.0001e-3 0.4999e-3 0.0001e-3 EDGE EDGE EDGE side out units box
+lattice         sq2 0.025e-3
+create_atoms    2 region walls
+region          lid block EDGE EDGE 0.4999e-3 EDGE EDGE EDGE side in units box
+create_atoms    3 region lid
+group           fluid type 1
+group           walls type 2
+group           lid type 3
+group           moving union fluid lid
+mass            * 2.0e-7
+mass            1 4.0e-7
+set             group all meso_rho 1000.0
+pair_style      hybrid sph/taitwater/morris
+pair_coeff      * * sph/taitwater/morris 1000 0.1 1.0e-3 6.5e-5
+pair_coeff      2 3 none
+compute         e all meso_e/atom
+compute         esum all reduce sum c_e
+compute         ke all ke
+variable        etot equal c_ke+c_esum
+velocity        lid set 0.001 0.0 0.0 units box
+fix             lidforce lid setforce 0.0 0.0 0.0
+fix             move moving meso
+fix             hold walls meso/stationary
+thermo          50
+thermo_style    custom step c_esum v_etot
+thermo_modify   norm no
+neighbor        3.0e-6 bin
+timestep        5.0e-5
+run             200
+";
+
+/// The cavity example's set-up: the three lattices' particle counts (the walls' and the
+/// lid's corner particles lie on one another, as in the reference).
+#[test]
+fn cavity_particle_counts_are_the_reference_counts() {
+    let out = Run::new("parity_cavity_n").script(CAVITY).run(&[]);
+    out.ok();
+    assert_eq!(created(&out.stdout), [361, 539, 208]);
+    let got = thermo(&out.stdout);
+    assert_eq!(got[0], [0.0, 0.0, 2.08e-11]);
+}
+
+/// Σe of the cavity: meniscus 8.06e-10 at step 200 against the reference's 2.64e-11, because
+/// `pair_coeff 2 3 none` under `pair_style hybrid` leaves the walls and the lid interacting
+/// (their coincident corner particles heat each other at |Δv| = 0.001 m/s). With the pair
+/// removed the fluid's energy and kinetic energy agree to every digit; the walls and the lid
+/// then still differ by 5.56e-14 each, which the reference adds at the set-up step only.
+#[test]
+#[ignore = "pair_coeff I J none under pair_style hybrid does not remove the pair yet (docs/notes/lammps-parity.md)"]
+fn cavity_energy_gives_the_reference_digits() {
+    assert_thermo(
+        "parity_cavity",
+        CAVITY,
+        &[0, 1, 2],
+        "
+           0            0     2.08e-11
+          50 7.0128991e-12 2.8914934e-11
+         100 1.2977313e-11 3.5308793e-11
+         150 1.9521263e-11 4.1949416e-11
+         200 2.6446681e-11 4.9085688e-11",
+    );
+}
