@@ -228,12 +228,26 @@ fn shock_tube_step_zero_gives_the_reference_digits() {
     assert_eq!(got[0], [0.0, 0.0, 1120.0, 1120.0, 0.55743437]);
 }
 
+/// With `sph/idealgas reference` (the reference's sound speed, the only change to the
+/// script the reference ran) ke, Σe and their sum agree to every digit over the run; `press`
+/// still differs by the neighbour schedule (below).
+#[test]
+fn shock_tube_with_the_reference_sound_speed_gives_the_reference_digits() {
+    let plain = "pair_style      hybrid/overlay sph/rhosum 1 sph/idealgas\n";
+    assert!(SHOCK.contains(plain));
+    let script = SHOCK.replace(
+        plain,
+        "pair_style      hybrid/overlay sph/rhosum 1 sph/idealgas reference\n",
+    );
+    assert_thermo("parity_shock_c", &script, &[0, 1, 2, 3], SHOCK_WANT);
+}
+
 /// The whole short run. Differs by the artificial viscosity's sound speed (meniscus
 /// √(γ(γ−1)u), the reference √((γ−1)u)): ke 2.5e-3 apart at step 40; and `press` (1.6e-3)
 /// by the neighbour schedule, whose rebuilds move the shrink-wrapped faces and so the volume.
 /// With both as the reference, every digit agrees (docs/notes/lammps-parity.md).
 #[test]
-#[ignore = "the ideal-gas sound speed and the neighbour schedule (neigh_modify every 5 check yes) differ from the reference's on purpose; switch on with the LAMMPS-arithmetic switch"]
+#[ignore = "the ideal-gas sound speed (keyword `reference`) and the neighbour schedule (neigh_modify every 5 check yes) differ from the reference's on purpose; switch on with the LAMMPS-arithmetic switch"]
 fn shock_tube_run_gives_the_reference_digits() {
     assert_thermo("parity_shock", SHOCK, &[0, 1, 2, 3, 4], SHOCK_WANT);
 }
