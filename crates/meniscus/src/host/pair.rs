@@ -188,6 +188,7 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         if w.text == "none" {
             cmd.expect_args(3, 3)?;
             for &(i, j) in &pairs {
+                ff.clear_pair(i, j).map_err(|e| engine_err(cmd, e))?;
                 mark(ps, i, j);
             }
             return Ok(());
@@ -215,6 +216,7 @@ fn pair_coeff(m: &mut Meniscus, cmd: &Command) -> Result<()> {
     } else {
         if cmd.words.len() == 4 && cmd.words[3].text == "none" {
             for &(i, j) in &pairs {
+                ff.clear_pair(i, j).map_err(|e| engine_err(cmd, e))?;
                 mark(ps, i, j);
             }
             return Ok(());

@@ -366,15 +366,14 @@ fn cavity_particle_counts_are_the_reference_counts() {
     assert_eq!(got[0], [0.0, 0.0, 2.08e-11, 0.0, 0.0]);
 }
 
-/// The cavity's fluid: its Σe 1.8e-1 and its kinetic energy 4.3e-1 apart from the
-/// reference's at step 200 (the whole Σe 30×: 8.06e-10 against 2.64e-11), because
-/// `pair_coeff 2 3 none` under `pair_style hybrid` leaves the walls and the lid interacting
-/// (their coincident corner particles heat each other at |Δv| = 0.001 m/s, and the walls'
-/// density rises). With the pair removed (an experiment) the fluid's columns agree to every
-/// digit; the whole Σe (column 1) then still differs, by the 5.56e-14 that the reference's
-/// walls and lid each gain at the set-up step only, so it is not compared here.
+/// The cavity's fluid: `pair_coeff 2 3 none` under `pair_style hybrid` removes the walls–lid
+/// pair (`ForceField::clear_pair`), and the fluid's columns agree with the reference's to
+/// every digit over 200 steps. Before, the pair stayed, the coincident corner particles
+/// heated each other at |Δv| = 0.001 m/s, and the fluid's Σe and kinetic energy were 1.8e-1
+/// and 4.3e-1 apart (the whole Σe 30×: 8.06e-10 against 2.64e-11). The whole Σe (column 1)
+/// still differs by the 5.56e-14 that the reference's walls and lid each gain at the set-up
+/// step only, so it is not compared here.
 #[test]
-#[ignore = "pair_coeff I J none under pair_style hybrid does not remove the pair yet (docs/notes/lammps-parity.md)"]
 fn cavity_fluid_energy_gives_the_reference_digits() {
     assert_thermo(
         "parity_cavity",

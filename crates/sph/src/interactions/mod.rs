@@ -263,6 +263,33 @@ impl ForceField {
         Ok(())
     }
 
+    /// `pair_coeff I J none` (under `hybrid`): the pair interacts through no style. Its
+    /// coefficients of every style are cleared and it counts as given; the per-type
+    /// parameters its types got from other lines stay.
+    pub fn clear_pair(&mut self, i: u32, j: u32) -> Result<()> {
+        let nt = self.ntypes as u32;
+        for t in [i, j] {
+            if t == 0 || t > nt {
+                return Err(SphError::UnknownType {
+                    kind: t,
+                    ntypes: nt,
+                });
+            }
+        }
+        let nt1 = self.ntypes + 1;
+        for k in [i as usize * nt1 + j as usize, j as usize * nt1 + i as usize] {
+            self.table[k] = PairEntry::default();
+            self.pair_forces[k].clear();
+            for set in &mut self.set {
+                set[k] = true;
+            }
+        }
+        self.contact_angles
+            .retain(|c| !((c.0, c.1) == (i, j) || (c.0, c.1) == (j, i)));
+        self.resolve_contact_angles();
+        Ok(())
+    }
+
     /// Checks that every pair of types has coefficients for every style (what a plain,
     /// non-hybrid `pair_style` requires), naming the first missing pair.
     pub fn check_complete(&self) -> Result<()> {
