@@ -43,6 +43,10 @@ pub struct Cli {
     /// directory) and every output file outside the working directory.
     #[arg(long)]
     pub safe: bool,
+    /// The reference's (LAMMPS's) arithmetic where meniscus differs on purpose, as the script
+    /// command `arithmetic reference` (docs/physics.md).
+    #[arg(long)]
+    pub reference: bool,
     /// Print the table of supported commands (Markdown) and exit.
     #[arg(long)]
     pub list_commands: bool,
@@ -59,6 +63,7 @@ const FLAGS: &[(&[&str], &str)] = &[
     (&["-sf", "-suffix"], "--sf"),
     (&["-pk", "-package"], "--pk"),
     (&["-safe"], "--safe"),
+    (&["-reference"], "--reference"),
 ];
 
 /// Rewrites LAMMPS-style flags (`-in`, `-var`, ...) to `--in`, `--var`, ...; everything else

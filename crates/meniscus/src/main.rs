@@ -126,6 +126,7 @@ fn run_script(cli: Cli) -> i32 {
     let mut host = host::Meniscus::new(tty, !tty);
     interp.set_safe(cli.safe);
     host.st.safe = cli.safe;
+    host.st.reference = cli.reference;
     let start = std::time::Instant::now();
     let result = match cli.input.as_deref() {
         Some(path) => interp.run_file(path, &mut host),

@@ -38,6 +38,6 @@ pub use particles::{ParticleInit, Particles};
 pub use physics::wetting::StressForm;
 pub use physics::{Clamp, Coeff, StyleKind};
 pub use simulation::{
-    Control, FullState, Hooks, NeighborSettings, NoHooks, Resume, Simulation, Snapshot, Timings,
-    View,
+    Control, FullState, Hooks, NeighborSettings, NoHooks, Resume, Schedule, Simulation, Snapshot,
+    Timings, View,
 };

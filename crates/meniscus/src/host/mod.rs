@@ -163,6 +163,11 @@ pub struct State {
     pub fresh: bool,
     /// `--safe`: output files only below the working directory.
     pub safe: bool,
+    /// `--reference` / `arithmetic reference`: the reference's (LAMMPS's) arithmetic where
+    /// meniscus differs on purpose (docs/physics.md, "Every difference from the reference").
+    pub reference: bool,
+    /// `neigh_modify every N delay D check yes|no` (used under `reference`).
+    pub neigh: sph::Schedule,
 }
 
 impl State {
@@ -196,6 +201,13 @@ impl State {
             restored: restart::Restored::default(),
             fresh: false,
             safe: false,
+            reference: false,
+            // LAMMPS's defaults
+            neigh: sph::Schedule {
+                every: 1,
+                delay: 0,
+                check: true,
+            },
         }
     }
 
@@ -279,7 +291,9 @@ impl Meniscus {
             | "region" | "create_box" | "create_atoms" | "delete_atoms" | "mass" | "set"
             | "group" | "velocity" | "displace_atoms" | "newton" | "processors" | "comm_modify"
             | "comm_style" | "neighbor" | "neigh_modify" | "timestep" | "package" | "suffix"
-            | "reset_timestep" | "run_style" | "timer" => setup::execute(self, interp, cmd),
+            | "reset_timestep" | "run_style" | "timer" | "arithmetic" => {
+                setup::execute(self, interp, cmd)
+            }
             "pair_style" | "pair_coeff" => pair::execute(self, cmd),
             "fix" | "unfix" => fixes::execute(self, interp, cmd),
             "compute" | "uncompute" => compute::execute(self, cmd),
@@ -332,10 +346,12 @@ impl lmp_script::Host for Meniscus {
     fn clear(&mut self, _interp: &mut Interpreter) -> Result<()> {
         let (bar, lines) = (self.st.progress_bar, self.st.progress_lines);
         let (dir, safe) = (self.st.fallback_dir.clone(), self.st.safe);
+        let reference = self.st.reference;
         self.sim = None;
         self.st = State::new(bar, lines);
         self.st.fallback_dir = dir;
         self.st.safe = safe;
+        self.st.reference = reference;
         Ok(())
     }
 

@@ -112,6 +112,14 @@ fn pair_style(m: &mut Meniscus, cmd: &Command) -> Result<()> {
         }) {
             kind = st.kind;
             k += 1;
+        } else if m.st.reference {
+            // the reference's arithmetic: NAME means NAME reference where that exists
+            if let Some(st) = STYLES
+                .iter()
+                .find(|st| st.script == Some((name, "reference")))
+            {
+                kind = st.kind;
+            }
         }
         let mut every = 0;
         if kind.takes_every() {

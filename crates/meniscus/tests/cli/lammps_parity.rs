@@ -242,14 +242,16 @@ fn shock_tube_with_the_reference_sound_speed_gives_the_reference_digits() {
     assert_thermo("parity_shock_c", &script, &[0, 1, 2, 3], SHOCK_WANT);
 }
 
-/// The whole short run. Differs by the artificial viscosity's sound speed (meniscus
-/// √(γ(γ−1)u), the reference √((γ−1)u)): ke 2.5e-3 apart at step 40; and `press` (1.6e-3)
-/// by the neighbour schedule, whose rebuilds move the shrink-wrapped faces and so the volume.
-/// With both as the reference, every digit agrees (docs/notes/lammps-parity.md).
+/// The whole short run under `arithmetic reference`, every column `press` included. By
+/// default it differs by the artificial viscosity's sound speed (meniscus √(γ(γ−1)u), the
+/// reference √((γ−1)u)): ke 2.5e-3 apart at step 40; and `press` (1.6e-3) by the neighbour
+/// schedule, whose rebuilds move the shrink-wrapped faces and so the volume. The switch
+/// takes both from the reference (`sph/idealgas` as `sph/idealgas reference`, the lists on
+/// `neigh_modify every 5 delay 0 check yes`).
 #[test]
-#[ignore = "the ideal-gas sound speed (keyword `reference`) and the neighbour schedule (neigh_modify every 5 check yes) differ from the reference's on purpose; switch on with the LAMMPS-arithmetic switch"]
-fn shock_tube_run_gives_the_reference_digits() {
-    assert_thermo("parity_shock", SHOCK, &[0, 1, 2, 3, 4], SHOCK_WANT);
+fn shock_tube_run_under_the_reference_switch_gives_the_reference_digits() {
+    let script = format!("arithmetic reference\n{SHOCK}");
+    assert_thermo("parity_shock", &script, &[0, 1, 2, 3, 4], SHOCK_WANT);
 }
 
 const POISEUILLE: &str = "\

@@ -106,6 +106,25 @@ pub struct NeighborSettings {
     pub skin: Option<f64>,
     /// Rebuilds between reorderings of the particles by cell.
     pub sort_every: u32,
+    /// LAMMPS's schedule (`neigh_modify every N delay D check yes|no`) instead of a rebuild
+    /// whenever one is needed: with it a list can miss pairs (LAMMPS's "dangerous builds"),
+    /// and the shrink-wrapped faces, and so the volume, move on its steps only. For the
+    /// LAMMPS arithmetic; `None` (the default) rebuilds when a particle moved more than half
+    /// the skin, checked every step.
+    pub schedule: Option<Schedule>,
+}
+
+/// `neigh_modify every N delay D check yes|no`: a rebuild is considered when the steps since
+/// the last one are at least `delay` and a multiple of `every`; with `check` it happens only
+/// when a particle moved more than half the skin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Schedule {
+    /// N.
+    pub every: u64,
+    /// D.
+    pub delay: u64,
+    /// check yes.
+    pub check: bool,
 }
 
 impl Default for NeighborSettings {
@@ -113,6 +132,7 @@ impl Default for NeighborSettings {
         Self {
             skin: None,
             sort_every: 1,
+            schedule: None,
         }
     }
 }
@@ -194,6 +214,8 @@ pub struct Simulation {
     wall: WallScratch,
     /// Whether this step's force evaluation sums the pair virial.
     virial_due: bool,
+    /// Steps since the last list build (for [`Schedule`]).
+    built_ago: u64,
     /// The pair virial of the last force evaluation that summed it, and its step.
     virial: Option<(u64, DVec3)>,
     fused: Option<Vec<FusedPair>>,
@@ -288,6 +310,7 @@ impl Simulation {
             scratch: Scratch::default(),
             wall: WallScratch::default(),
             virial_due: false,
+            built_ago: 0,
             virial: None,
             fused: None,
             fscratch: FusedScratch::default(),

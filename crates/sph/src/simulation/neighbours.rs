@@ -81,9 +81,20 @@ impl Simulation {
     pub(super) fn refresh_neighbors(&mut self, stale: Option<bool>) -> Result<()> {
         // Shrink-wrapped faces are moved at rebuilds only, as in LAMMPS; between rebuilds the
         // cell grid still covers particles that moved past them.
-        if !self.ready || stale.unwrap_or_else(|| self.nlist.stale(&self.particles)) {
+        self.built_ago += 1;
+        let due = match self.neighbor.schedule {
+            _ if !self.ready => true,
+            None => stale.unwrap_or_else(|| self.nlist.stale(&self.particles)),
+            Some(s) => {
+                self.built_ago >= s.delay
+                    && self.built_ago.is_multiple_of(s.every.max(1))
+                    && (!s.check || stale.unwrap_or_else(|| self.nlist.stale(&self.particles)))
+            }
+        };
+        if due {
             self.rebuild()?;
             self.ready = true;
+            self.built_ago = 0;
         } else {
             let t0 = Instant::now();
             for f in [Field::Position, Field::Vest, Field::Energy, Field::Density] {

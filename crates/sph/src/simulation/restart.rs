@@ -42,6 +42,8 @@ pub struct FullState {
     pub next_id: u64,
     /// Neighbour-list rebuilds so far (the sort by cell is due every `sort_every` of them).
     pub rebuilds: u64,
+    /// Steps since the last list build ([`super::Schedule`]).
+    pub built_ago: u64,
     /// Neighbour-list policy.
     pub neighbor: NeighborSettings,
     /// Steps between snapshots of the last good state.
@@ -97,6 +99,7 @@ impl Simulation {
             time: self.time,
             next_id: self.next_id,
             rebuilds: self.rebuilds,
+            built_ago: self.built_ago,
             neighbor: self.neighbor,
             snapshot_every: self.snapshot_every,
             fused_enabled: self.fused_enabled,
@@ -116,6 +119,7 @@ impl Simulation {
         sim.time = s.time;
         sim.next_id = s.next_id;
         sim.rebuilds = s.rebuilds;
+        sim.built_ago = s.built_ago;
         sim.neighbor = s.neighbor;
         sim.snapshot_every = s.snapshot_every;
         sim.fused_enabled = s.fused_enabled;

@@ -178,5 +178,8 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
             "a region is required (region RID), as in the reference",
         ));
     }
+    if a.st.reference {
+        pc = pc.reference();
+    }
     Ok(Made::Engine(Fix::PhaseChange(Box::new(pc))))
 }

@@ -7,7 +7,7 @@ use crate::host::fixes::HostFix;
 use crate::host::{AtomStyle, State, Units};
 use sph::wall_geometry::WallPoint;
 use sph::{Boundary, DVec3, Domain, Fix, FullState, NeighborSettings, ParticleInit, Particles};
-use sph::{Resume, Simulation};
+use sph::{Resume, Schedule, Simulation};
 use std::io::{self, Read, Write};
 
 /// A fix as the file records it: its definition, and what it carries between steps.
@@ -143,16 +143,27 @@ pub fn write(
     o.f64(s.time);
     o.f64(s.dt);
     o.str(units_name(st.units));
-    o.str(if s.per_type_mass {
-        AtomStyle::Meso.name()
-    } else {
-        AtomStyle::Multiphase.name()
+    o.str(match st.atom_style {
+        Some(a) if a.per_type_mass() == s.per_type_mass => a.name(),
+        _ if s.per_type_mass => AtomStyle::Meso.name(),
+        _ => AtomStyle::Multiphase.name(),
     });
     o.u64(s.next_id);
     o.u64(s.rebuilds);
     o.opt_f64(st.skin);
     o.opt_f64(s.neighbor.skin);
     o.u32(s.neighbor.sort_every);
+    let sched = s.neighbor.schedule;
+    o.u8(sched.is_some() as u8);
+    let sc = sched.unwrap_or(Schedule {
+        every: 0,
+        delay: 0,
+        check: false,
+    });
+    o.u64(sc.every);
+    o.u64(sc.delay);
+    o.u8(sc.check as u8);
+    o.u64(s.built_ago);
     o.u64(s.snapshot_every);
     o.u8(s.fused_enabled as u8);
     format::write_section(w, "header", &o)?;
@@ -290,6 +301,7 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
     let atom_style = match style_s.as_str() {
         "meso" => AtomStyle::Meso,
         "meso/multiphase" => AtomStyle::Multiphase,
+        "sph" => AtomStyle::Sph,
         o => return Err(h.bad(format!("unknown atom style '{o}'"))),
     };
     let next_id = h.u64()?;
@@ -297,6 +309,14 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
     let skin = h.opt_f64()?;
     let engine_skin = h.opt_f64()?;
     let sort_every = h.u32()?;
+    let has_schedule = h.bool()?;
+    let schedule = Schedule {
+        every: h.u64()?,
+        delay: h.u64()?,
+        check: h.bool()?,
+    };
+    let schedule = has_schedule.then_some(schedule);
+    let built_ago = h.u64()?;
     let snapshot_every = h.u64()?;
     let fused_enabled = h.bool()?;
     h.done()?;
@@ -511,7 +531,9 @@ pub fn read(r: &mut dyn Read, size: u64) -> Result<Saved, String> {
             neighbor: NeighborSettings {
                 skin: engine_skin,
                 sort_every,
+                schedule,
             },
+            built_ago,
             snapshot_every,
             fused_enabled,
             resume,

@@ -3,6 +3,7 @@
 //! [`group`], [`delete`] (delete_atoms), [`velocity`] (velocity, displace_atoms). The run settings (timestep,
 //! neighbor, reset_timestep, run_style) and the accepted no-ops are answered here.
 
+mod arithmetic;
 mod delete;
 mod domain;
 mod group;
@@ -35,6 +36,8 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
         "delete_atoms" => delete::delete_atoms(m, interp, cmd),
         "velocity" => velocity::velocity(m, interp, cmd),
         "displace_atoms" => velocity::displace(m, cmd),
+        "neigh_modify" => arithmetic::neigh_modify(m, cmd),
+        "arithmetic" => arithmetic::arithmetic(m, cmd),
         "timestep" => {
             cmd.expect_args(1, 1)?;
             let dt = cmd.f64_arg(0, "time step")?;
