@@ -11,7 +11,14 @@
 //! - **latent** (deterministic): a liquid particle next to vapour changes type in place when
 //!   the energy it holds above saturation, `e − cv·Tc` per unit mass, reaches `Hwv`; it keeps
 //!   its mass and momentum, `e −= Hwv` and it takes the heat capacity of its nearest vapour
-//!   neighbour. No particle is created and no random number is drawn.
+//!   neighbour. No particle is created and no random number is drawn;
+//! - **enthalpy** (deterministic, `model enthalpy`): `latent` with the latent heat absorbed
+//!   at the saturation temperature. A liquid particle next to vapour whose enthalpy
+//!   `H = e + held/m` lies in `[cv·Tc, cv·Tc + Hwv)` is held at `e = cv·Tc` and the heat
+//!   above it, `m(H − cv·Tc)`, is kept by the fix ([`PhaseChangeState::held`]); it changes
+//!   type when `H` reaches `cv·Tc + Hwv`, with `e = H − Hwv`. Conduction thus sees the
+//!   interface at `Tc` (in `latent` it rises to `Tc + Hwv/cv` first, an overshoot as large
+//!   as the superheat when the Jakob number is near 1).
 
 /// How donors of mass are weighted (split model).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,6 +77,9 @@ pub enum Model {
     Split,
     /// The deterministic in-place change of liquid particles (`model latent`).
     Latent,
+    /// `Latent` with the interface held at `Tc` while it absorbs the latent heat (`model
+    /// enthalpy`).
+    Enthalpy,
 }
 
 /// The state of the fix that a restart must keep (plain fields, saved as they are).
@@ -87,10 +97,20 @@ pub struct PhaseChangeState {
     /// Latent heat charged so far, `Σ Hwv·Δm` (the energy books: Σ m e + Σ ½ m v² + this
     /// is constant when no heat enters).
     pub latent: f64,
+    /// `model enthalpy`: the heat held by interface particles above `cv·Tc` (energy, not per
+    /// unit mass), by particle id; the energy books add [`Self::held_total`].
+    pub held: std::collections::BTreeMap<u64, f64>,
+}
+
+impl PhaseChangeState {
+    /// The heat the fix holds for its interface particles (`model enthalpy`; zero otherwise).
+    pub fn held_total(&self) -> f64 {
+        self.held.values().sum()
+    }
 }
 
 /// `fix ID group phase_change Tc Tt Hwv dr m_new cutoff from_type to_type N seed
-/// {prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent]
+/// {prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent|enthalpy]
 /// [weights kernel|reference] [random counter|park] [split conserving|half]
 /// [nodonor skip|error]`.
 #[derive(Clone, Debug, PartialEq)]

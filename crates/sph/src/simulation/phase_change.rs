@@ -85,6 +85,7 @@ impl Simulation {
                 let r = match pc.model {
                     Model::Split => self.split_events(pc, &nf.id, group),
                     Model::Latent => Ok(self.latent_events(pc, group)),
+                    Model::Enthalpy => Ok(self.enthalpy_events(pc, group)),
                 };
                 // the next fix sees the new particles in its lists
                 res = r.and_then(|changed| {
@@ -403,5 +404,67 @@ impl Simulation {
         }
         self.ready = false;
         true
+    }
+
+    /// The enthalpy model: interface liquid particles are held at `cv·Tc` while the fix keeps
+    /// the heat above it; those whose enthalpy reached `cv·Tc + Hwv` become vapour in place.
+    /// True when some did.
+    fn enthalpy_events(&mut self, pc: &mut PhaseChange, group: u32) -> bool {
+        let n = self.particles.n_local();
+        let p = &self.particles;
+        let r2 = pc.cutoff * pc.cutoff;
+        let held = &pc.state.held;
+        // (particle, its enthalpy H per unit mass, the cv of its nearest vapour neighbour)
+        let moves: Vec<(usize, f64, f64)> = (0..n)
+            .into_par_iter()
+            .filter_map(|i| {
+                if p.kind[i] != pc.from_type {
+                    return None;
+                }
+                let h = p.e[i] + held.get(&p.id[i]).map_or(0.0, |q| q / p.mass[i]);
+                // nothing to hold or give back
+                if h < p.cv[i] * pc.tc && !held.contains_key(&p.id[i]) {
+                    return None;
+                }
+                let mut best: Option<(f64, f64)> = None;
+                for &j in self.nlist.of(i) {
+                    let j = j as usize;
+                    let d2 = (p.x[i] - p.x[j]).length_squared();
+                    if p.kind[j] == pc.to_type && d2 <= r2 && best.is_none_or(|(b, _)| d2 < b) {
+                        best = Some((d2, p.cv[j]));
+                    }
+                }
+                best.map(|(_, cv)| (i, h, cv))
+            })
+            .collect();
+        let p = &mut self.particles;
+        let mut changed = false;
+        for &(i, h, cv) in &moves {
+            let (id, m, sat) = (p.id[i], p.mass[i], p.cv[i] * pc.tc);
+            pc.state.held.remove(&id);
+            if h >= sat + pc.hwv {
+                p.kind[i] = pc.to_type;
+                p.e[i] = h - pc.hwv;
+                p.cv[i] = cv;
+                p.mask[i] |= group;
+                pc.state.events += 1;
+                pc.state.mass_created += m;
+                pc.state.latent += pc.hwv * m;
+                changed = true;
+            } else if h >= sat {
+                p.e[i] = sat;
+                pc.state.held.insert(id, m * (h - sat));
+            } else {
+                p.e[i] = h;
+            }
+        }
+        if changed {
+            self.ready = false;
+        } else if !moves.is_empty() {
+            // held particles' energies changed: the ghosts' copies must follow (a change of
+            // type rebuilds them instead)
+            self.halo.forward(&mut self.particles, Field::Energy);
+        }
+        changed
     }
 }

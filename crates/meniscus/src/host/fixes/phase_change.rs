@@ -1,5 +1,6 @@
 //! `fix phase_change`: evaporation by splitting vapour particles (the reference's model) or
-//! by liquid particles changing type when they hold the latent heat (`model latent`).
+//! by liquid particles changing type when they hold the latent heat (`model latent`, or
+//! `model enthalpy` with the interface held at saturation meanwhile).
 
 use super::{Args, Made};
 use lmp_script::Result;
@@ -9,7 +10,7 @@ use sph::fixes::phase_change::{
 use sph::Fix;
 
 /// `fix ID group phase_change Tc Tt Hwv dr m_new cutoff from_type to_type N seed
-/// {P | prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent]
+/// {P | prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent|enthalpy]
 /// [weights kernel|reference] [random counter|park] [split conserving|half]
 /// [nodonor skip|error] [reference]`.
 pub fn phase_change(a: &mut Args) -> Result<Made> {
@@ -137,6 +138,7 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
                 pc.model = match val {
                     "split" => Model::Split,
                     "latent" => Model::Latent,
+                    "enthalpy" => Model::Enthalpy,
                     _ => return Err(bad()),
                 }
             }

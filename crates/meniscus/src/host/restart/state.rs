@@ -66,15 +66,19 @@ fn units_of(s: &str) -> Option<Units> {
 
 /// A phase-change fix's state as numbers (every value is an integer below 2⁵³ or a float,
 /// so the f64s hold it exactly): next step (−1: none), Park–Miller position, events, vapour
-/// mass created, latent heat charged.
+/// mass created, latent heat charged, then (id, heat) of each particle `model enthalpy` holds.
 fn phase_change_state(s: &sph::fixes::phase_change::PhaseChangeState) -> Vec<f64> {
-    vec![
+    let mut v = vec![
         s.next_step.map_or(-1.0, |n| n as f64),
         s.park as f64,
         s.events as f64,
         s.mass_created,
         s.latent,
-    ]
+    ];
+    for (&id, &q) in &s.held {
+        v.extend([id as f64, q]);
+    }
+    v
 }
 
 /// The state [`phase_change_state`] wrote.
@@ -82,9 +86,13 @@ pub fn set_phase_change_state(
     s: &mut sph::fixes::phase_change::PhaseChangeState,
     v: &[f64],
 ) -> bool {
-    let [next, park, events, mass, latent] = *v else {
+    if v.len() < 5 || v.len() % 2 == 0 {
+        return false;
+    }
+    let [next, park, events, mass, latent] = v[..5] else {
         return false;
     };
+    s.held = v[5..].chunks(2).map(|c| (c[0] as u64, c[1])).collect();
     s.next_step = (next >= 0.0).then_some(next as u64);
     s.park = park as i64;
     s.events = events as u64;
