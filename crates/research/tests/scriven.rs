@@ -5,6 +5,7 @@
 //! - no held interface particle is below T_sat (the fix sets them to it; conduction then only
 //!   heats them);
 //! - the bubble grows (R rises monotonically in the samples).
+//!
 //! R(t) = 2β√(αt) itself is not met: without surface tension the growth into superheated
 //! liquid is unstable and the vapour fingers along the lattice (docs/validation.md#boiling).
 
@@ -52,7 +53,12 @@ fn enthalpy_model_keeps_the_books_and_holds_the_interface_at_saturation() {
                 if pc.held.contains_key(&p.id[i]) {
                     assert_eq!(p.kind[i], 1);
                     // set to T_sat by this step's fix, then heated by conduction
-                    assert!(p.e[i] >= -1e-12, "held particle {} at T {}", p.id[i], p.e[i]);
+                    assert!(
+                        p.e[i] >= -1e-12,
+                        "held particle {} at T {}",
+                        p.id[i],
+                        p.e[i]
+                    );
                 }
             }
             let now = case.measured_radius(&sim);

@@ -74,7 +74,7 @@ pub const STYLES: &[FixStyle] = &[
     style("setmeso", "meso_rho/meso_e/meso_t V [region/noregion R]", setmeso::setmeso),
     style("setmesode", "V/NULL [region R]", setmeso::setmesode),
     style("dt/reset", "N dtmin/NULL dtmax/NULL xmax [units box/lattice]", dt_reset::dt_reset),
-    style("phase_change", "Tc Tt Hwv dr m_new cutoff from_type to_type N seed P/ENERGY rate region R [attempt n] [units box] [model split/latent] [weights kernel/reference] [random counter/park] [split conserving/half] [nodonor skip/error] [reference]", phase_change::phase_change),
+    style("phase_change", "Tc Tt Hwv dr m_new cutoff from_type to_type N seed P/ENERGY rate region R [attempt n] [units box] [model split/latent/enthalpy] [weights kernel/reference] [random counter/park] [split conserving/half] [nodonor skip/error] [reference]", phase_change::phase_change),
     style("print", "N text [file/append F] [screen yes/no] [title T]", print::print),
     style("ave/time", "Nevery Nrepeat Nfreq values... [file F] [ave one/running]", ave::time),
     style("ave/spatial", "Nevery Nrepeat Nfreq x/y/z origin delta values... [units box/lattice/reduced] [region R] [file F] [ave one/running] (one dimension of bins)", ave::spatial),

@@ -86,7 +86,7 @@ pub fn set_phase_change_state(
     s: &mut sph::fixes::phase_change::PhaseChangeState,
     v: &[f64],
 ) -> bool {
-    if v.len() < 5 || v.len() % 2 == 0 {
+    if v.len() < 5 || v.len().is_multiple_of(2) {
         return false;
     }
     let [next, park, events, mass, latent] = v[..5] else {
