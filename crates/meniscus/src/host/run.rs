@@ -323,6 +323,7 @@ fn run_chunk(
     st.run_start = Instant::now();
     sim.neighbor.skin = st.skin;
     sim.neighbor.schedule = st.reference.then_some(st.neigh);
+    sim.reference_ghosts = st.reference;
     let r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
     // fixes and dumps defined meanwhile (none can be) stay; ours go back
     dumps.append(&mut st.dumps);

@@ -297,20 +297,15 @@ fn poiseuille_kinetic_energy_gives_the_reference_digits() {
     assert_eq!(created(&stdout), [100]);
 }
 
-/// `press` differs from the first step on (1.2e-5 of it): meniscus's ghosts carry the density
-/// summed this step, the reference's `sph/rhosum/multiphase` forwards none (with the
-/// reference's ghost densities step 0 agrees to every digit); the later steps' remainder
-/// grows with the flow (the reference's virial, summed as f·r over owned and ghost particles,
-/// presumably takes in the viscous force, which meniscus leaves out).
+/// `press` under `arithmetic reference`: every column to the reference's digits. By
+/// default `press` differs from the first step on (1.2e-5 of it): meniscus's ghosts carry the
+/// density summed this step, the reference's `sph/rhosum/multiphase` forwards none (the
+/// switch keeps the ghosts of the step's start). The virial is LAMMPS's Σ f·r of the whole
+/// pair force, the viscous force included, by default too.
 #[test]
-#[ignore = "ghost densities of the current step and the viscous part of the reference's virial (docs/notes/lammps-parity.md)"]
-fn poiseuille_pressure_gives_the_reference_digits() {
-    assert_thermo(
-        "parity_poiseuille_p",
-        POISEUILLE,
-        &[0, 1, 2],
-        POISEUILLE_WANT,
-    );
+fn poiseuille_pressure_under_the_reference_switch_gives_the_reference_digits() {
+    let script = format!("arithmetic reference\n{POISEUILLE}");
+    assert_thermo("parity_poiseuille_p", &script, &[0, 1, 2], POISEUILLE_WANT);
 }
 
 const CAVITY: &str = "\

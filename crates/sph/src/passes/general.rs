@@ -144,7 +144,8 @@ pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
 
 /// Pass 3: forces, dρ/dt and de/dt of owned particles from every term (overwrites f, drho,
 /// de of owned particles; constraints come after). With `virial`, also the pair virial
-/// `Σ_pairs f_c r_ij ⊗ r_ij` (diagonal; [`crate::physics::PairTerm::central`]), summed per
+/// `W = Σ_pairs r_ij ⊗ f_ij` (diagonal) of the whole pair force, as LAMMPS sums it (Σ f·r
+/// over owned and ghost particles after the pair styles, newton on), summed per
 /// chunk and then over the chunks in order, so that it does not depend on the thread count.
 pub fn force_pass(
     ff: &ForceField,
@@ -269,7 +270,7 @@ fn force_on<const VIRIAL: bool>(
             drho += out.drho;
             de += out.de;
             if VIRIAL {
-                vir += (0.5 * out.central) * (d * d);
+                vir += 0.5 * d * out.f;
             }
         }
         if e.surface_h > r {
@@ -279,7 +280,7 @@ fn force_on<const VIRIAL: bool>(
             };
             let vol_j = p.mass[j] / p.rho[j];
             // a zero stress adds zero: no need to test each pair for it
-            fi += surfacetension::pair_force(
+            let f = surfacetension::pair_force(
                 vol_i * vol_i,
                 &s.stress[i],
                 true,
@@ -289,6 +290,10 @@ fn force_on<const VIRIAL: bool>(
                 fk,
                 d,
             );
+            fi += f;
+            if VIRIAL {
+                vir += 0.5 * d * f;
+            }
         }
     }
     (fi, drho, de, vir)

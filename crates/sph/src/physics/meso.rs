@@ -43,9 +43,7 @@ pub enum Viscosity {
     Laminar,
 }
 
-/// The contributions `(f_i, dρ_i/dt, de_i/dt, f_c)` of pair (i, j), `f_c` the central part
-/// `−m_i m_j (P_i/ρ_i² + P_j/ρ_j² + Π_ij) F` whose `f_c r_ij` is the force without the
-/// laminar viscosity (what the virial sums, as LAMMPS tallies it): `a` is α or μ (as `visc`
+/// The contributions `(f_i, dρ_i/dt, de_i/dt)` of pair (i, j): `a` is α or μ (as `visc`
 /// says), `state_i`/`state_j` the particles' `[P/ρ², c]`, `f` the Lucy `F_ij`, `d = r_ij`,
 /// `v = ṽ_ij`.
 #[inline(always)]
@@ -63,7 +61,7 @@ pub fn pair_terms(
     d: DVec3,
     v: DVec3,
     r2: f64,
-) -> (DVec3, f64, f64, f64) {
+) -> (DVec3, f64, f64) {
     let vr = v.dot(d);
     let [pi, ci] = state_i;
     let [pj, cj] = state_j;
@@ -84,20 +82,14 @@ pub fn pair_terms(
         visc_force - coef * f * d,
         m_j * vr * f,
         0.5 * coef * vr * f + visc_heat,
-        -coef * f,
     )
 }
 
 /// [`pair_terms`] of a pair of the general force pass.
 #[inline(always)]
 pub fn pair_term(visc: Viscosity, a: f64, h: f64, q: &super::PairState) -> super::PairTerm {
-    let (f, drho, de, central) = pair_terms(
+    let (f, drho, de) = pair_terms(
         visc, a, h, q.m[0], q.m[1], q.rho[0], q.rho[1], q.state[0], q.state[1], q.f, q.d, q.v, q.r2,
     );
-    super::PairTerm {
-        f,
-        drho,
-        de,
-        central,
-    }
+    super::PairTerm { f, drho, de }
 }

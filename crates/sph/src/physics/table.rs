@@ -105,10 +105,6 @@ pub struct PairTerm {
     pub drho: f64,
     /// de/dt.
     pub de: f64,
-    /// The central part of the force, `f_c` with force `f_c r_ij` (the pressure and
-    /// artificial-viscosity part; the laminar viscosity is left out): the pair virial is
-    /// `Σ_pairs f_c r_ij ⊗ r_ij`, as LAMMPS's SPH styles tally it.
-    pub central: f64,
 }
 
 impl PairTerm {
@@ -117,7 +113,6 @@ impl PairTerm {
         f: DVec3::ZERO,
         drho: 0.0,
         de: 0.0,
-        central: 0.0,
     };
 }
 

@@ -94,13 +94,6 @@ pub fn pair_force(
     (vol2_sum * f) * (eta * v_ij - p_tilde * r_ij)
 }
 
-/// The central part of [`pair_force`], `−(V_i² + V_j²) p̃ F` (the pressure part, whose
-/// virial LAMMPS tallies).
-#[inline(always)]
-pub fn central(vol2_sum: f64, p_tilde: f64, f: f64) -> f64 {
-    -(vol2_sum * f) * p_tilde
-}
-
 fn particle_state(c: Option<&Coeff>, p: &ParticleState) -> [f64; 2] {
     match c.and_then(eos) {
         Some(t) => [pressure(p.rho, t.rho0, t.c0, t.gamma, t.pb), 0.0],
@@ -138,7 +131,6 @@ fn pair(c: &Coeff, q: &PairState) -> PairTerm {
     let vol2_sum = vol_i * vol_i + vol_j * vol_j;
     PairTerm {
         f: pair_force(vol2_sum, p_tilde, eta, q.f, q.d, q.v),
-        central: central(vol2_sum, p_tilde, q.f),
         ..PairTerm::ZERO
     }
 }

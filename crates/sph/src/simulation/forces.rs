@@ -9,6 +9,12 @@ use glam::DVec3;
 use std::time::Instant;
 
 impl Simulation {
+    /// Whether the density sum leaves the ghosts' densities of the step's start, as the
+    /// reference's `sph/rhosum/multiphase` does (which forwards nothing; `sph/rhosum` does).
+    fn reference_ghosts_of_density(&self, ff: &crate::ForceField) -> bool {
+        self.reference_ghosts && ff.has_style(crate::StyleKind::RhoSumMultiphase)
+    }
+
     /// Pair passes into f, drho, de of owned particles.
     pub(super) fn compute_forces(&mut self) {
         let n = self.particles.n_local();
@@ -37,7 +43,9 @@ impl Simulation {
                 &mut self.wall,
                 self.nlist.generation,
             ); // wetting
-            self.halo.forward(&mut self.particles, Field::Density);
+            if !self.reference_ghosts_of_density(ff) {
+                self.halo.forward(&mut self.particles, Field::Density);
+            }
             fused::prepare(ff.multiphase_types(), &self.particles, &mut self.fscratch);
             let t1 = Instant::now();
             let colour_due = ff.colour_due(self.step);
@@ -52,7 +60,9 @@ impl Simulation {
                     &mut self.nlist,
                     &mut self.fscratch,
                 );
-                self.halo.forward(&mut self.particles, Field::Colour);
+                if !self.reference_ghosts {
+                    self.halo.forward(&mut self.particles, Field::Colour);
+                }
             }
             let mut marked = false;
             if ff.has_surface() {
@@ -109,12 +119,16 @@ impl Simulation {
                 &mut self.wall,
                 self.nlist.generation,
             ); // wetting
-            self.halo.forward(&mut self.particles, Field::Density);
+            if !self.reference_ghosts_of_density(ff) {
+                self.halo.forward(&mut self.particles, Field::Density);
+            }
         }
         let t1 = Instant::now();
         if ff.colour_due(self.step) {
             general::colour_pass(ff, &mut self.particles, &self.nlist);
-            self.halo.forward(&mut self.particles, Field::Colour);
+            if !self.reference_ghosts {
+                self.halo.forward(&mut self.particles, Field::Colour);
+            }
         }
         let t2 = Instant::now();
         general::prepare(ff, &self.particles, &mut self.scratch);

@@ -214,6 +214,11 @@ pub struct Simulation {
     wall: WallScratch,
     /// Whether this step's force evaluation sums the pair virial.
     virial_due: bool,
+    /// The reference's ghosts: `sph/rhosum/multiphase` and `sph/colorgradient` leave the
+    /// ghosts' ρ and c as the step's start forwarded them (the reference forwards nothing
+    /// after these passes), instead of refreshing them after each pass. For the reference's
+    /// arithmetic; off by default.
+    pub reference_ghosts: bool,
     /// Steps since the last list build (for [`Schedule`]).
     built_ago: u64,
     /// The pair virial of the last force evaluation that summed it, and its step.
@@ -310,6 +315,7 @@ impl Simulation {
             scratch: Scratch::default(),
             wall: WallScratch::default(),
             virial_due: false,
+            reference_ghosts: false,
             built_ago: 0,
             virial: None,
             fused: None,
@@ -381,7 +387,8 @@ impl Simulation {
         }
     }
 
-    /// The pair virial `Σ_pairs f_c r_ij ⊗ r_ij` (diagonal: xx, yy, zz) of the last force
+    /// The pair virial `Σ_pairs r_ij ⊗ f_ij` of the whole pair force (diagonal: xx, yy, zz;
+    /// LAMMPS's Σ f·r with newton on) of the last force
     /// evaluation that summed it ([`Hooks::virial_due`]), with its step; the pressure is
     /// `(2 KE + W_xx + W_yy [+ W_zz]) / (d V)`.
     pub fn virial(&self) -> Option<(u64, DVec3)> {

@@ -100,6 +100,10 @@ impl Simulation {
             for f in [Field::Position, Field::Vest, Field::Energy, Field::Density] {
                 self.halo.forward(&mut self.particles, f);
             }
+            if self.reference_ghosts {
+                // the reference forwards the colour gradient with the step's other fields
+                self.halo.forward(&mut self.particles, Field::Colour);
+            }
             self.timings.halo += t0.elapsed().as_secs_f64();
         }
         Ok(())

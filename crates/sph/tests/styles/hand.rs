@@ -98,8 +98,8 @@ pub struct Rates {
 pub struct Sums {
     pub rates: Vec<Rates>,
     pub size: Vec<[f64; 3]>,
-    /// The pair virial as LAMMPS tallies it: `Σ_pairs f_pair r_ij ⊗ r_ij` (diagonal), with
-    /// `f_pair` the central part (pressure and Π; the laminar viscosity left out).
+    /// The pair virial as LAMMPS sums it (Σ f·r, newton on): `Σ_pairs r_ij ⊗ f_ij`
+    /// (diagonal) of the whole pair force, the laminar viscosity included.
     pub virial: DVec3,
 }
 
@@ -170,13 +170,11 @@ pub fn meso_sums(
                         0.0
                     };
                     let s = mm * (pi + pj + big_pi);
-                    out.virial += (-s * fk) * rij * rij;
                     (-s * grad, 0.5 * s * vij.dot(grad))
                 }
                 Viscosity::Morris => {
                     let k = mm * 2.0 * coef / (a.rho * b.rho) * fk;
                     let s = mm * (pi + pj);
-                    out.virial += (-s * fk) * rij * rij;
                     (
                         -s * grad + k * vij,
                         0.5 * s * vij.dot(grad) - 0.5 * k * vij.length_squared(),
@@ -186,6 +184,7 @@ pub fn meso_sums(
             let (dri, drj) = (b.m * vij.dot(grad), a.m * vij.dot(grad));
             out.rates[i].f += f;
             out.rates[j].f -= f;
+            out.virial += rij * f;
             out.rates[i].de += de;
             out.rates[j].de += de;
             out.rates[i].drho += dri;

@@ -112,11 +112,11 @@ fn tait_styles_match_hand_sums() {
     }
 }
 
-/// The pair virial LAMMPS's SPH styles tally, `W = Σ_pairs f_pair r_ij ⊗ r_ij` (diagonal)
-/// with `f_pair = −m_i m_j (P_i/ρ_i² + P_j/ρ_j² + Π_ij) F` (taitwater) or without Π and
-/// without the laminar viscosity (morris), against the hand sums on the four-particle
-/// configuration, 2-D and 3-D, to 1e−12 relative per component (module note). Asked for
-/// or not, the run's forces are the same bits.
+/// The pair virial as LAMMPS sums it (Σ f·r over owned and ghost particles after the pair
+/// styles, newton on, its default), `W = Σ_pairs r_ij ⊗ f_ij` (diagonal) of the whole pair
+/// force (Morris's laminar viscosity included), against the hand sums on the four-particle
+/// configuration, 2-D and 3-D, to 1e−12 relative per component (module note). Asked for or
+/// not, the run's forces are the same bits.
 #[test]
 fn tait_styles_virial_matches_hand_sums() {
     for kind in [StyleKind::TaitWater, StyleKind::TaitWaterMorris] {

@@ -29,13 +29,14 @@ pub(super) fn neigh_modify(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             "page" | "one" | "binsize" => {
                 cmd.f64_arg(k, kw)?;
             }
-            "include" | "exclude" | "collection/type" | "collection/interval" => return Err(cmd
-                .error_at(
-                k - 1,
-                format!(
+            "include" | "exclude" | "collection/type" | "collection/interval" => {
+                return Err(cmd.error_at(
+                    k - 1,
+                    format!(
                     "neigh_modify {kw}: is a valid LAMMPS keyword that meniscus does not support"
                 ),
-            )),
+                ))
+            }
             o => return Err(cmd.error_at(k - 1, format!("neigh_modify: unknown keyword '{o}'"))),
         }
         k += 2;
