@@ -12,7 +12,7 @@ use crate::fixes::phase_change::{
 use crate::fixes::Fix;
 use crate::halo::Halo;
 use crate::kernel::{Kernel, KernelFn};
-use crate::particles::{Field, ParticleInit};
+use crate::particles::{Field, ParticleInit, Particles};
 use glam::DVec3;
 use rayon::prelude::*;
 
@@ -378,15 +378,7 @@ impl Simulation {
                 if p.kind[i] != pc.from_type || p.e[i] - p.cv[i] * pc.tc < pc.hwv {
                     return None;
                 }
-                let mut best: Option<(f64, f64)> = None;
-                for &j in self.nlist.of(i) {
-                    let j = j as usize;
-                    let d2 = (p.x[i] - p.x[j]).length_squared();
-                    if p.kind[j] == pc.to_type && d2 <= r2 && best.is_none_or(|(b, _)| d2 < b) {
-                        best = Some((d2, p.cv[j]));
-                    }
-                }
-                best.map(|(_, cv)| (i, cv))
+                nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2).map(|cv| (i, cv))
             })
             .collect();
         if changes.is_empty() {
@@ -426,15 +418,7 @@ impl Simulation {
                 if h < p.cv[i] * pc.tc && !held.contains_key(&p.id[i]) {
                     return None;
                 }
-                let mut best: Option<(f64, f64)> = None;
-                for &j in self.nlist.of(i) {
-                    let j = j as usize;
-                    let d2 = (p.x[i] - p.x[j]).length_squared();
-                    if p.kind[j] == pc.to_type && d2 <= r2 && best.is_none_or(|(b, _)| d2 < b) {
-                        best = Some((d2, p.cv[j]));
-                    }
-                }
-                best.map(|(_, cv)| (i, h, cv))
+                nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2).map(|cv| (i, h, cv))
             })
             .collect();
         let p = &mut self.particles;
@@ -467,4 +451,18 @@ impl Simulation {
         }
         changed
     }
+}
+
+/// The heat capacity of the nearest particle of type `kind` within √r2 of particle `i`
+/// among its list `row` (the first of equal distances).
+fn nearest_cv(p: &Particles, row: &[u32], i: usize, kind: u32, r2: f64) -> Option<f64> {
+    let mut best: Option<(f64, f64)> = None;
+    for &j in row {
+        let j = j as usize;
+        let d2 = (p.x[i] - p.x[j]).length_squared();
+        if p.kind[j] == kind && d2 <= r2 && best.is_none_or(|(b, _)| d2 < b) {
+            best = Some((d2, p.cv[j]));
+        }
+    }
+    best.map(|(_, cv)| cv)
 }
