@@ -2,11 +2,11 @@
 //! pass A. Every pair term is its style's function in [`crate::physics`].
 
 use super::schedule::{run_bands, Shared};
-use super::{FusedPair, FusedScratch};
+use super::{pair_force, FusedPair, FusedScratch, Side};
 use crate::neighbors::NeighborList;
 use crate::particles::Particles;
-use crate::physics::surfacetension::{self, Sym3};
-use crate::physics::{colorgradient, heatconduction_multiphase, taitwater_multiphase};
+use crate::physics::surfacetension::Sym3;
+use crate::physics::{colorgradient, heatconduction_multiphase};
 use glam::DVec3;
 
 /// Pass B: colour gradient `c_i = Σ_j −α σ_i/σ_j² F r_ij` (σ = 1/V) from the compact rows,
@@ -247,6 +247,14 @@ fn force_band<const HEAT: bool>(
         let st_i = c.stressed[i];
         let pi_i = if st_i { c.stress[i] } else { Sym3::default() };
         let t_i = if HEAT { c.e[i] / c.cv[i] } else { 0.0 };
+        let side_i = Side {
+            rho: rho_i,
+            press: p_i,
+            vol2: vol_i2,
+            vest: vi,
+            stress: &pi_i,
+            stressed: st_i,
+        };
         let mut fi = DVec3::ZERO;
         let mut dei = 0.0;
         for (&j, &fk) in jrow.iter().zip(frow) {
@@ -256,37 +264,15 @@ fn force_band<const HEAT: bool>(
             let d = xi - c.x[j];
             let vol_j2 = c.vol[j] * c.vol[j];
             let owned = j < n;
-            let mut f = DVec3::ZERO;
-            if let Some(eta) = pe.eta {
-                let p_tilde = match pe.mirror {
-                    0 => taitwater_multiphase::pair_pressure(rho_i, c.rho[j], p_i, c.press[j]),
-                    // wetting: a mirroring wall pushes with the fluid particle's pressure
-                    1 => p_i,
-                    _ => c.press[j],
-                };
-                f = taitwater_multiphase::pair_force(
-                    vol_i2 + vol_j2,
-                    p_tilde,
-                    eta,
-                    fk,
-                    d,
-                    vi - c.vest[j],
-                );
-            }
-            // Π is zero for most particles: the term only where one of the two has a stress
-            let st_j = c.stressed[j];
-            if pe.surface && (st_i || st_j) {
-                f += surfacetension::pair_force(
-                    vol_i2,
-                    &pi_i,
-                    st_i,
-                    vol_j2,
-                    &c.stress[j],
-                    st_j,
-                    fk,
-                    d,
-                );
-            }
+            let side_j = Side {
+                rho: c.rho[j],
+                press: c.press[j],
+                vol2: vol_j2,
+                vest: c.vest[j],
+                stress: &c.stress[j],
+                stressed: c.stressed[j],
+            };
+            let f = pair_force(pe, &side_i, &side_j, fk, d);
             fi += f;
             if owned {
                 fw[j - lo] -= f;

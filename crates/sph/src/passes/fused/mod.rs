@@ -200,6 +200,49 @@ pub fn table(ff: &ForceField) -> Option<Vec<FusedPair>> {
     Some(out)
 }
 
+/// One particle of a pair, as [`pair_force`] reads it.
+pub(super) struct Side<'a> {
+    pub rho: f64,
+    pub press: f64,
+    /// V².
+    pub vol2: f64,
+    pub vest: glam::DVec3,
+    pub stress: &'a Sym3,
+    /// Whether `stress` is non-zero ([`mark_stressed`]).
+    pub stressed: bool,
+}
+
+/// The force on i from j of the fused styles: `sph/taitwater/multiphase` (pressure and
+/// viscosity; a mirroring wall pushes with the fluid particle's pressure) and the surface
+/// stress (only where one of the two has one), through the styles' functions; `fk` is the
+/// pair's F, `d = r_ij`. Pass C and the virial call it.
+#[inline(always)]
+pub(super) fn pair_force(
+    pe: &FusedPair,
+    i: &Side,
+    j: &Side,
+    fk: f64,
+    d: glam::DVec3,
+) -> glam::DVec3 {
+    let mut f = glam::DVec3::ZERO;
+    if let Some(eta) = pe.eta {
+        let p_tilde = match pe.mirror {
+            0 => taitwater_multiphase::pair_pressure(i.rho, j.rho, i.press, j.press),
+            // wetting: a mirroring wall pushes with the fluid particle's pressure
+            1 => i.press,
+            _ => j.press,
+        };
+        f = taitwater_multiphase::pair_force(i.vol2 + j.vol2, p_tilde, eta, fk, d, i.vest - j.vest);
+    }
+    // Π is zero for most particles: the term only where one of the two has a stress
+    if pe.surface && (i.stressed || j.stressed) {
+        f += crate::physics::surfacetension::pair_force(
+            i.vol2, i.stress, i.stressed, j.vol2, j.stress, j.stressed, fk, d,
+        );
+    }
+    f
+}
+
 /// Per-particle V, p and (after pass B) the surface stress, for owned and ghost particles.
 pub fn prepare(types: &[Option<TaitType>], p: &Particles, s: &mut FusedScratch) {
     let n = p.n_total();
