@@ -15,9 +15,7 @@
 //! The radius is measured from the vapour area, counting the latent heat the interface
 //! holds: A = (N_v m + held/h_lv)/ρ, R = √(A/π), continuous in time.
 
-use sph::fixes::phase_change::{
-    Chance, Model, NoDonor, PhaseChange, PhaseChangeState, Split, Stream, Weights,
-};
+use sph::fixes::phase_change::Model;
 use sph::*;
 
 const LIQUID: u32 = 1;
@@ -156,38 +154,14 @@ impl Scriven {
                 .unwrap();
         }
         sim.forcefield = Some(ff);
-        // the thermal rule of the reference's settimestep (β = 0.1)
-        sim.dt = 0.1 * 1.44 * dx * dx;
-        sim.add_fix(NamedFix {
-            id: "integrate".into(),
-            group: fluid,
-            fix: Fix::MesoStationary,
-        });
-        let pc = PhaseChange {
-            tc: 0.0,
-            tt: 0.0,
-            hwv: self.hlv(),
-            dr: 0.5 * dx,
-            m_new: dx * dx,
-            cutoff: 1.5 * dx,
-            from_type: LIQUID,
-            to_type: VAPOUR,
-            every: 1,
-            seed: 1,
-            chance: Chance::Prob(1.0),
-            attempts: 10,
-            model: self.model,
-            weights: Weights::Kernel,
-            stream: Stream::Counter,
-            split: Split::Conserving,
-            nodonor: NoDonor::Skip,
-            state: PhaseChangeState::default(),
-        };
-        sim.add_fix(NamedFix {
-            id: "boil".into(),
-            group: fluid,
-            fix: Fix::PhaseChange(Box::new(pc)),
-        });
+        crate::stefan::add_conduction_phase_change(
+            &mut sim,
+            fluid,
+            dx,
+            self.hlv(),
+            self.model,
+            "boil",
+        );
         sim
     }
 

@@ -125,39 +125,8 @@ impl Stefan {
             }
         }
         sim.forcefield = Some(ff);
-        // the thermal rule of the reference's settimestep (β = 0.1)
-        sim.dt = 0.1 * 1.44 * dx * dx;
         // the wall is not integrated: it stays at T_w
-        sim.add_fix(NamedFix {
-            id: "integrate".into(),
-            group: fluid,
-            fix: Fix::MesoStationary,
-        });
-        let pc = PhaseChange {
-            tc: 0.0,
-            tt: 0.0,
-            hwv: hlv,
-            dr: 0.5 * dx,
-            m_new: dx * dx,
-            cutoff: 1.5 * dx,
-            from_type: LIQUID,
-            to_type: VAPOUR,
-            every: 1,
-            seed: 1,
-            chance: Chance::Prob(1.0),
-            attempts: 10,
-            model: Model::Latent,
-            weights: Weights::Kernel,
-            stream: Stream::Counter,
-            split: Split::Conserving,
-            nodonor: NoDonor::Skip,
-            state: PhaseChangeState::default(),
-        };
-        sim.add_fix(NamedFix {
-            id: "evaporate".into(),
-            group: fluid,
-            fix: Fix::PhaseChange(Box::new(pc)),
-        });
+        add_conduction_phase_change(&mut sim, fluid, dx, hlv, Model::Latent, "evaporate");
         sim
     }
 
@@ -256,6 +225,51 @@ fn erfc_tail(x: f64) -> f64 {
         f = (k as f64 / 2.0) / (x + f);
     }
     (-x * x).exp() / (std::f64::consts::PI.sqrt() * (x + f))
+}
+
+/// The fixes of a stationary conduction case with phase change in place, shared by the
+/// Stefan and Scriven cases: the thermal time step of the reference's settimestep (β = 0.1),
+/// `fix meso/stationary` on `group`, and `fix phase_change` from the liquid (type 1) to the
+/// vapour (type 2) with latent heat `hlv`, every step, within 1.5 dx, under `model`.
+pub(crate) fn add_conduction_phase_change(
+    sim: &mut Simulation,
+    group: u32,
+    dx: f64,
+    hlv: f64,
+    model: Model,
+    id: &str,
+) {
+    sim.dt = 0.1 * 1.44 * dx * dx;
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group,
+        fix: Fix::MesoStationary,
+    });
+    let pc = PhaseChange {
+        tc: 0.0,
+        tt: 0.0,
+        hwv: hlv,
+        dr: 0.5 * dx,
+        m_new: dx * dx,
+        cutoff: 1.5 * dx,
+        from_type: LIQUID,
+        to_type: VAPOUR,
+        every: 1,
+        seed: 1,
+        chance: Chance::Prob(1.0),
+        attempts: 10,
+        model,
+        weights: Weights::Kernel,
+        stream: Stream::Counter,
+        split: Split::Conserving,
+        nodonor: NoDonor::Skip,
+        state: PhaseChangeState::default(),
+    };
+    sim.add_fix(NamedFix {
+        id: id.into(),
+        group,
+        fix: Fix::PhaseChange(Box::new(pc)),
+    });
 }
 
 #[cfg(test)]

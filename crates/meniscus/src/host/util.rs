@@ -62,6 +62,19 @@ pub fn id_range(cmd: &Command, i: usize, max: u64) -> Result<(u64, u64)> {
     })
 }
 
+/// `box`/`lattice` at argument `i` (the value of a `units` keyword): true for `box`. The
+/// error names the command the keyword belongs to.
+pub fn box_units(cmd: &Command, i: usize) -> Result<bool> {
+    match cmd.arg(i, "box or lattice")?.text.as_str() {
+        "box" => Ok(true),
+        "lattice" => Ok(false),
+        o => Err(cmd.error_at(
+            i,
+            format!("{} units: expected box or lattice, found '{o}'", cmd.name()),
+        )),
+    }
+}
+
 /// `yes`/`no` at argument `i`.
 pub fn yes_no(cmd: &Command, i: usize) -> Result<bool> {
     match cmd.arg(i, "yes or no")?.text.as_str() {

@@ -28,6 +28,8 @@ use rayon::prelude::*;
 pub struct Scratch {
     /// Per force style of the line (`ForceField::force_styles`): each particle's state.
     states: Vec<Vec<[f64; 2]>>,
+    /// Per force style: its kernel in the force field's dimension.
+    kernels: Vec<KernelFn>,
     /// The surface stress of every particle.
     pub(crate) stress: Vec<Sym3>,
 }
@@ -119,6 +121,9 @@ pub fn colour_pass(ff: &ForceField, p: &mut Particles, nl: &NeighborList) {
 /// particles, from their current ρ, e and c.
 pub fn prepare(ff: &ForceField, p: &Particles, s: &mut Scratch) {
     let n = p.n_total();
+    s.kernels.clear();
+    s.kernels
+        .extend(ff.force_styles.iter().map(|f| f.kernel.in_dim(ff.dim)));
     s.states.resize(ff.force_styles.len(), Vec::new());
     for (fs, out) in ff.force_styles.iter().zip(&mut s.states) {
         out.resize(n, [0.0; 2]);
@@ -155,11 +160,7 @@ pub fn force_pass(
     virial: bool,
 ) -> Option<DVec3> {
     let n = p.n_local();
-    let kernels: Vec<KernelFn> = ff
-        .force_styles
-        .iter()
-        .map(|f| f.kernel.in_dim(ff.dim))
-        .collect();
+    let kernels = &s.kernels[..];
     let quintic = Kernel::Quintic.in_dim(ff.dim);
     let ctx = PassInputs {
         x: &p.x,
@@ -180,7 +181,7 @@ pub fn force_pass(
         chunks.for_each(|(c, ((fc, drc), dec))| {
             for k in 0..fc.len() {
                 let i = c * CHUNK + k;
-                let (fi, dri, dei, _) = force_on::<false>(ff, i, &ctx, nl, s, &kernels, &quintic);
+                let (fi, dri, dei, _) = force_on::<false>(ff, i, &ctx, nl, s, kernels, &quintic);
                 (fc[k], drc[k], dec[k]) = (fi, dri, dei);
             }
         });
@@ -191,7 +192,7 @@ pub fn force_pass(
             let mut w = DVec3::ZERO;
             for k in 0..fc.len() {
                 let i = c * CHUNK + k;
-                let (fi, dri, dei, wi) = force_on::<true>(ff, i, &ctx, nl, s, &kernels, &quintic);
+                let (fi, dri, dei, wi) = force_on::<true>(ff, i, &ctx, nl, s, kernels, &quintic);
                 (fc[k], drc[k], dec[k]) = (fi, dri, dei);
                 w += wi;
             }

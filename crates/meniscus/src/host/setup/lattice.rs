@@ -221,16 +221,7 @@ pub(super) fn create_atoms(
     while k < cmd.words.len() {
         match cmd.words[k].text.as_str() {
             "units" => {
-                box_units = match cmd.arg(k, "box or lattice")?.text.as_str() {
-                    "box" => true,
-                    "lattice" => false,
-                    o => {
-                        return Err(cmd.error_at(
-                            k,
-                            format!("create_atoms units: expected box or lattice, found '{o}'"),
-                        ))
-                    }
-                };
+                box_units = crate::host::util::box_units(cmd, k)?;
                 k += 2;
             }
             o => {

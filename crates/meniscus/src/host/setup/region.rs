@@ -85,16 +85,7 @@ pub(super) fn region(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 k += 2;
             }
             "units" => {
-                lattice_units = match cmd.arg(k, "box or lattice")?.text.as_str() {
-                    "box" => false,
-                    "lattice" => true,
-                    o => {
-                        return Err(cmd.error_at(
-                            k,
-                            format!("region units: expected box or lattice, found '{o}'"),
-                        ))
-                    }
-                };
+                lattice_units = !crate::host::util::box_units(cmd, k)?;
                 k += 2;
             }
             "move" | "rotate" | "open" => {

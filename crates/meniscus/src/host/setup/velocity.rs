@@ -37,18 +37,7 @@ pub(super) fn velocity(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command
     while k < cmd.words.len() {
         let kw = cmd.words[k].text.as_str();
         match kw {
-            "units" => {
-                units_box = match cmd.arg(k, "box or lattice")?.text.as_str() {
-                    "box" => true,
-                    "lattice" => false,
-                    o => {
-                        return Err(cmd.error_at(
-                            k,
-                            format!("velocity units: expected box or lattice, found '{o}'"),
-                        ))
-                    }
-                }
-            }
+            "units" => units_box = crate::host::util::box_units(cmd, k)?,
             "dist" => {
                 dist_gauss = match cmd.arg(k, "uniform or gaussian")?.text.as_str() {
                     "gaussian" => true,
@@ -214,15 +203,10 @@ pub(super) fn displace(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                 format!("displace_atoms: unknown keyword '{}'", cmd.words[k].text),
             ));
         }
-        s = match cmd.arg(k, "box or lattice")?.text.as_str() {
-            "box" => [1.0; 3],
-            "lattice" => sp,
-            o => {
-                return Err(cmd.error_at(
-                    k,
-                    format!("displace_atoms units: expected box or lattice, found '{o}'"),
-                ))
-            }
+        s = if crate::host::util::box_units(cmd, k)? {
+            [1.0; 3]
+        } else {
+            sp
         };
         k += 2;
     }
