@@ -195,7 +195,7 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
                     ));
                 }
                 let ok = t.starts_with("v_")
-                    || PERATOM_FIELDS.contains(&t.as_str())
+                    || PERATOM_FIELDS.contains(&crate::host::names::field(t))
                     || t.strip_prefix("c_")
                         .is_some_and(|c| m.st.compute(c).is_some_and(|c| c.is_peratom()));
                 if !ok {

@@ -22,6 +22,10 @@ const SET_KEYWORDS: &[(&str, &str)] = &[
     ("sph/t", "meso_t"),
 ];
 
+/// `(current name, reference name)` of the per-atom fields (dump columns, `compute reduce`
+/// inputs): current LAMMPS calls the internal energy and its rate `esph` and `desph`.
+const FIELDS: &[(&str, &str)] = &[("esph", "e"), ("desph", "de")];
+
 fn lookup<'a>(table: &[(&str, &'static str)], name: &'a str) -> &'a str {
     table
         .iter()
@@ -44,6 +48,11 @@ pub fn set_keyword(name: &str) -> &str {
     lookup(SET_KEYWORDS, name)
 }
 
+/// The reference's name of a per-atom field.
+pub fn field(name: &str) -> &str {
+    lookup(FIELDS, name)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -56,5 +65,8 @@ mod tests {
         assert_eq!(compute_style("sph/rho/atom"), "meso_rho/atom");
         assert_eq!(set_keyword("sph/e"), "meso_e");
         assert_eq!(set_keyword("meso_e"), "meso_e");
+        assert_eq!(field("esph"), "e");
+        assert_eq!(field("desph"), "de");
+        assert_eq!(field("rho"), "rho");
     }
 }

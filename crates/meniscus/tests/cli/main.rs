@@ -9,6 +9,7 @@ mod current_names;
 mod errors;
 mod examples;
 mod guards;
+mod lammps_logs;
 mod lammps_parity;
 mod phase_change;
 mod restart;

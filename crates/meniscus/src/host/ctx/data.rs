@@ -84,7 +84,7 @@ impl<'a> Data<'a> {
         let p = self.p;
         let lo = self.domain.lo;
         let len = self.domain.length();
-        let v: Vec<f64> = match name {
+        let v: Vec<f64> = match crate::host::names::field(name) {
             "id" => p.id[..n].iter().map(|&x| x as f64).collect(),
             "type" => p.kind[..n].iter().map(|&x| x as f64).collect(),
             "mass" => (0..n).map(|i| self.mass(i)).collect(),

@@ -42,7 +42,9 @@ pub(super) fn dump(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             let mut cols = Vec::new();
             for (k, w) in rest.iter().enumerate() {
                 let t = w.text.as_str();
-                let ok = BASIC.contains(&t) || t.starts_with("v_") || t.starts_with("c_");
+                let ok = BASIC.contains(&crate::host::names::field(t))
+                    || t.starts_with("v_")
+                    || t.starts_with("c_");
                 if !ok {
                     return Err(cmd.error_at(5 + k, format!("dump {style}: unknown column '{t}'")));
                 }
