@@ -151,14 +151,14 @@ thermo_style    custom step temp c_utotal
 thermo_modify   norm no
 thermo          10
 timestep        0.025
-run             10
+run             20
 ";
 
 /// The 3-D heat-conduction example: 10,000 particles, the first logged rows.
 #[test]
 fn heat_conduction_block_gives_the_log_digits() {
-    // log.26Oct2026.sph_heat_conduction_3d.g++.1: step temp c_ie, steps 0 and 10.
-    let log = "0 0 15000\n10 0 15000\n";
+    // log.26Oct2026.sph_heat_conduction_3d.g++.1: step temp c_ie, steps 0 to 20.
+    let log = "0 0 15000\n10 0 15000\n20 0 15000\n";
     let out = assert_log_rows("logs_heat3d", HEAT_BLOCK, &[1, 2], log);
     assert_eq!(counts(&out, "created"), [10000]);
     assert_eq!(counts(&out, "settings"), [5000, 5000, 10000]);
@@ -265,16 +265,19 @@ thermo_style    custom step c_usum v_total press
 thermo          100
 neighbor        3.0e-6 bin
 timestep        5.0e-5
-run             100
+run             200
 ";
 
 /// The cavity example: LAMMPS's 1521 + 593 + 176 particles, the first row whole and the
-/// pressure of the next (every logged pressure of its 4000 steps agrees). The summed energy
+/// pressure of the next two (every logged pressure of its 4000 steps agrees). The summed energy
 /// differs after the first step by a constant 3.85e-14 (docs/notes/lammps-parity.md).
 #[test]
 fn cavity_pressure_gives_the_log_digits() {
     // log.26Oct2026.cavity_flow.g++.1: step c_esph v_etot press.
-    let log = "0 0 1.76e-11 1.470544e-05\n100 2.3479313e-11 4.5328e-11 4.6140567e-05\n";
+    let log = "\
+        0   0              1.76e-11       1.470544e-05
+      100   2.3479313e-11  4.5328e-11     4.6140567e-05
+      200   4.3378256e-11  6.697001e-11   0.00012100987";
     let out = Run::new("logs_cavity").script(CAVITY).run(&[]);
     out.ok();
     let got = thermo(&out.stdout);
@@ -282,9 +285,11 @@ fn cavity_pressure_gives_the_log_digits() {
         .lines()
         .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
         .collect();
-    assert_eq!(got.len(), 2, "{}", out.stdout);
+    assert_eq!(got.len(), want.len(), "{}", out.stdout);
     assert_eq!(got[0][1..], want[0][1..], "step 0\n{}", out.stdout);
-    assert_eq!(got[1][3], want[1][3], "step 100 press\n{}", out.stdout);
+    for (g, w) in got.iter().zip(&want) {
+        assert_eq!(g[3], w[3], "step {} press\n{}", w[0], out.stdout);
+    }
     assert_eq!(counts(&out.stdout, "created"), [1521, 593, 176]);
 }
 
