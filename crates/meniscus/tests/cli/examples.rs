@@ -1,4 +1,4 @@
-//! The examples of `examples/` (square_to_circle, poiseuille, shock_tube, heat_conduction)
+//! The examples of `examples/` (square_to_circle, poiseuille, shock_tube, heat_conduction, boiling)
 //! run through the real binary at a small resolution, each checked against its law with a
 //! tolerance that holds at that resolution (the figures at the examples' default
 //! resolutions are in README.md, "Examples").
@@ -291,4 +291,66 @@ fn heat_conduction_follows_the_erf_profile() {
     assert!((sum - 1500.0).abs() < 1e-9, "sum of e {sum}");
     assert!((printed(&out, "E(x0 + ell) =") - (1.5 + 0.5 * heat::erf(1.0))).abs() < 1e-9);
     assert!((printed(&out, "E(x0 - ell) =") - (1.5 - 0.5 * heat::erf(1.0))).abs() < 1e-9);
+}
+
+/// The rows of `out/radius.dat` (t R ...) of a boiling example: the vapour never shrinks
+/// (in-place evaporation, no condensation) and grows over the run; every particle of the last
+/// frame lies between T_sat = 0 and the hottest temperature of the set-up, 1 (the maximum
+/// principle of conduction, the interface held at T_sat).
+fn boiling_rows(out: &Out) -> (Vec<Vec<f64>>, DumpFrame) {
+    let rows = numbers(&std::fs::read_to_string(out.dir.join("out/radius.dat")).unwrap());
+    assert!(rows.len() >= 10, "{rows:?}");
+    for w in rows.windows(2) {
+        assert!(w[1][1] >= w[0][1], "R fell: {:?} -> {:?}", w[0], w[1]);
+    }
+    assert!(rows[rows.len() - 1][1] > 1.2 * rows[0][1], "no growth: {rows:?}");
+    // the dumps are numbered by step, zero-padded: the greatest name is the last
+    let last = std::fs::read_dir(out.dir.join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.starts_with("dump"))
+        .max()
+        .expect("a dump");
+    let f = last_frame(out, &format!("out/{last}"));
+    for t in col(&f, "c_T") {
+        assert!((-1e-9..=1.0 + 1e-9).contains(&t), "T = {t}");
+    }
+    (rows, f)
+}
+
+/// The bubble on a heated wall (nx = 20, t = 0.1): it grows, and the heater's particles stay
+/// at T_w = 1 (setmeso with setmesode 0), to the dump's digits.
+#[test]
+fn boiling_wall_bubble_grows_over_the_heater() {
+    let vars = [("nx", "20"), ("t_end", "0.1"), ("lambda", "0.4647859206")];
+    let out = run_example("boiling", "wall.lmp", &vars);
+    let (_, f) = boiling_rows(&out);
+    let (ty, x, y, t) = (col(&f, "type"), col(&f, "x"), col(&f, "y"), col(&f, "c_T"));
+    let heater: Vec<f64> = (0..ty.len())
+        .filter(|&i| ty[i] == 3.0 && y[i] < 0.15 && (x[i] - 0.5).abs() < 0.15)
+        .map(|i| t[i])
+        .collect();
+    assert_eq!(heater.len(), 18, "three rows of six heater particles");
+    assert!(heater.iter().all(|&t| (t - 1.0).abs() < 1e-9), "{heater:?}");
+}
+
+/// The bubble in superheated liquid (R_end/dx = 6, Ja = 0.5, β = 0.78106): the seed starts on
+/// the law (the first sample within 10 % of it; the count lags by the latent heat the
+/// interface holds) and the run ends where the law reaches R_end = 1 (to 1 %); without β the
+/// script stops with exit status 1 and says why.
+#[test]
+fn boiling_superheated_bubble_starts_on_scrivens_law() {
+    let vars = [("nx", "6"), ("beta", "0.7810619641")];
+    let out = run_example("boiling", "superheated.lmp", &vars);
+    let (rows, _) = boiling_rows(&out);
+    assert!((rows[0][1] / rows[0][2] - 1.0).abs() < 0.1, "{:?}", rows[0]);
+    let law = printed(&out, ", law");
+    assert!((law - 1.0).abs() < 0.01, "law at the end {law}");
+    let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/boiling");
+    let text = std::fs::read_to_string(ex.join("superheated.lmp")).unwrap();
+    let bad = Run::new("boiling_no_beta")
+        .file("in.lmp", &text)
+        .run(&["-var", "dname", "out"]);
+    assert_eq!(bad.code, 1, "{}{}", bad.stdout, bad.stderr);
+    assert!(bad.stdout.contains("give beta"), "{}", bad.stdout);
 }
