@@ -303,7 +303,10 @@ fn boiling_rows(out: &Out) -> (Vec<Vec<f64>>, DumpFrame) {
     for w in rows.windows(2) {
         assert!(w[1][1] >= w[0][1], "R fell: {:?} -> {:?}", w[0], w[1]);
     }
-    assert!(rows[rows.len() - 1][1] > 1.2 * rows[0][1], "no growth: {rows:?}");
+    assert!(
+        rows[rows.len() - 1][1] > 1.2 * rows[0][1],
+        "no growth: {rows:?}"
+    );
     // the dumps are numbered by step, zero-padded: the greatest name is the last
     let last = std::fs::read_dir(out.dir.join("out"))
         .unwrap()
