@@ -27,6 +27,10 @@ for c in $cases; do
             -o "$d/radius.png" > /dev/null
         "$lmp" render "$d"/dump*.dat -o "$d/bubble.gif" > /dev/null
         "$lmp" render "$d"/dump*.dat --color c_T --map bluered -o "$d/temperature.png" > /dev/null
+        # the contact angle through the vapour per frame (Young's law: 120 degrees at rest)
+        if "$lmp" analyze contact-angle "$d"/dump*.dat > "$d/angle.dat" 2> /dev/null; then
+            echo "wall: contact angle at the last frame (circle fit, 2 atan(2H/W)): $(awk '$1 ~ /^[0-9]+$/ { a = $2 " " $3 } END { print a }' "$d/angle.dat") degrees"
+        fi
         ;;
     superheated)
         n=${nx:-20}
