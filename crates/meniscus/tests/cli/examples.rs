@@ -1,7 +1,7 @@
-//! The examples of `examples/` (square_to_circle, poiseuille, shock_tube, heat_conduction, boiling)
-//! run through the real binary at a small resolution, each checked against its law with a
-//! tolerance that holds at that resolution (the figures at the examples' default
-//! resolutions are in README.md, "Examples").
+//! The examples of `examples/` (square_to_circle, poiseuille, shock_tube, heat_conduction,
+//! boiling, flow_around_cylinder) run through the real binary at a small resolution, each
+//! checked against its law with a tolerance that holds at that resolution (the figures at the
+//! examples' default resolutions are in README.md, "Examples").
 
 use crate::common::{Out, Run};
 use meniscus_analysis::{heat, poiseuille::Poiseuille, riemann, shape};
@@ -356,4 +356,69 @@ fn boiling_superheated_bubble_starts_on_scrivens_law() {
         .run(&["-var", "dname", "out"]);
     assert_eq!(bad.code, 1, "{}{}", bad.stdout, bad.stderr);
     assert!(bad.stdout.contains("give beta"), "{}", bad.stdout);
+}
+
+/// The last running average of an `ave/spatial` file: (y in units of L, vx) per bin.
+fn last_profile(text: &str) -> Vec<(f64, f64)> {
+    let mut bins = Vec::new();
+    for r in numbers(text) {
+        match r.len() {
+            2 => bins.clear(),
+            4 => bins.push((r[1], r[3])),
+            _ => {}
+        }
+    }
+    bins
+}
+
+/// Flow through a periodic array of cylinders (Morris, Fox & Zhu 1997, Fig. 6) at nx = 31,
+/// averaged over 3000 s after 1500 s (3,460 steps). Laws: (1) the geometry is symmetric about
+/// y = L/2, and so is the steady profile; (2) no slip: the cylinder's particles do not move;
+/// (3) Morris's finite elements: the profile half-way between cylinders within 10 % rms of
+/// their largest velocity (measured 7.25 %; at this resolution h = 0.29 R, and the no-slip surface sits within dx/2 of the
+/// drawn circle, which moves the flow through the gap by several per cent: 3.42 % at nx = 51,
+/// 2.86 % at 102, docs/validation.md).
+#[test]
+fn cylinder_array_profile_follows_the_finite_elements() {
+    let out = run_example(
+        "flow_around_cylinder",
+        "cylinder.lmp",
+        &[("nx", "31"), ("t_average", "3000")],
+    );
+    let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flow_around_cylinder");
+    let fem = numbers(&std::fs::read_to_string(ex.join("morris1997_fig6_between.dat")).unwrap());
+    let between = last_profile(&out.read("out/between.av"));
+    let through = last_profile(&out.read("out/through.av"));
+    let peak = between.iter().map(|b| b.1).fold(0.0, f64::max);
+    let n = between.len();
+    let asym = (0..n)
+        .map(|k| (between[k].1 - between[n - 1 - k].1).abs())
+        .fold(0.0, f64::max)
+        / peak;
+    let l = 0.1;
+    // bins wrap round: extend by one period-shifted bin on either side
+    let mut ext: Vec<(f64, f64)> = vec![(between[n - 1].0 * l - l, between[n - 1].1)];
+    ext.extend(between.iter().map(|&(y, v)| (y * l, v)));
+    ext.push((between[0].0 * l + l, between[0].1));
+    let top = fem.iter().map(|r| r[1]).fold(0.0, f64::max);
+    let mut sum = 0.0;
+    for r in &fem {
+        let k = ext
+            .windows(2)
+            .position(|w| w[0].0 <= r[0] && r[0] <= w[1].0)
+            .unwrap();
+        let ((ya, va), (yb, vb)) = (ext[k], ext[k + 1]);
+        let s = va + (vb - va) * (r[0] - ya) / (yb - ya);
+        sum += ((s - r[1]) / top).powi(2);
+    }
+    let rms = (sum / fem.len() as f64).sqrt();
+    let inside = through
+        .iter()
+        .filter(|b| (b.0 * l - 0.05).abs() < 0.02 - 3.0 * l / 31.0)
+        .map(|b| b.1.abs())
+        .fold(0.0, f64::max);
+    eprintln!("cylinder nx 31: between-line rms {rms:.4} of the FEM peak {top:.4e} (SPH peak {peak:.4e}); asymmetry {asym:.2e}; inside the cylinder {inside:.2e}");
+    assert!(rms < 0.10, "rms {rms}");
+    assert!(asym < 0.01, "asymmetry {asym}");
+    assert!(inside < 1e-3 * peak, "cylinder moves: {inside}");
 }
