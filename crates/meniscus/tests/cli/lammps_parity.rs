@@ -384,3 +384,54 @@ fn cavity_fluid_energy_gives_the_reference_digits() {
          200 2.6446681e-11 4.9085688e-11 1.5493054e-11 1.8390072e-12",
     );
 }
+
+/// `fix setmeso ... noregion R` with a variable value: the reference sets the particles
+/// inside R (it honours `noregion` only for a constant); meniscus sets those outside, and
+/// under `arithmetic reference` those inside. 10 × 10 particles at e = 1, 30 of them in R,
+/// the others set to e = 3: Σe = 240; the reference prints 160 (`lmp_serial -in SCRIPT
+/// -log none`, SCRIPT the text below without its first line; with the constant 3.0 in place of
+/// v_hot it prints 240).
+#[test]
+fn setmeso_noregion_with_a_variable_under_the_reference_switch_gives_the_reference_digits() {
+    let script = |switch: &str| {
+        format!(
+            "{switch}
+units          lj
+dimension      2
+atom_style     meso
+boundary       p p p
+lattice        sq 1.0
+region         box block 0 10 0 10 -0.5 0.5
+create_box     1 box
+create_atoms   1 box
+mass           1 1.0
+set            group all meso_e 1.0
+set            group all meso_rho 1.0
+pair_style     sph/heatconduction
+pair_coeff     * * 0.0 1.5
+region         left block 0 2 EDGE EDGE EDGE EDGE
+variable       hot equal 3.0
+fix            hold all setmeso meso_e v_hot noregion left
+fix            move all meso
+compute        e all meso_e/atom
+compute        esum all reduce sum c_e
+thermo_style   custom step c_esum
+thermo         1
+thermo_modify  norm no
+run            2
+"
+        )
+    };
+    assert_thermo(
+        "setmeso_noregion_reference",
+        &script("arithmetic reference"),
+        &[0, 1],
+        "0 160\n1 160\n2 160",
+    );
+    assert_thermo(
+        "setmeso_noregion",
+        &script("arithmetic meniscus"),
+        &[0, 1],
+        "0 240\n1 240\n2 240",
+    );
+}

@@ -2,7 +2,7 @@
 
 use super::{Args, Made};
 use lmp_script::Result;
-use sph::{Fix, MesoQuantity};
+use sph::{Fix, MesoQuantity, Value};
 
 /// `fix ID group setmeso meso_rho|meso_e|meso_t value [region|noregion R]`.
 pub fn setmeso(a: &mut Args) -> Result<Made> {
@@ -18,7 +18,13 @@ pub fn setmeso(a: &mut Args) -> Result<Made> {
         }
     };
     let value = a.value(4, "value")?;
-    let region = a.region_keywords(6, &["region", "noregion"])?;
+    let mut region = a.region_keywords(6, &["region", "noregion"])?;
+    // the reference honours `noregion` only for a constant: with a variable it acts as `region`
+    if a.st.reference && matches!(value, Value::Field(_)) {
+        if let Some(r) = region.as_mut() {
+            r.inside = true;
+        }
+    }
     Ok(Made::Engine(Fix::SetMeso {
         quantity,
         value,
