@@ -30,6 +30,7 @@ pub mod wall_geometry;
 
 pub use domain::{Boundary, Domain};
 pub use error::{Result, SphError};
+pub use fixes::transport::Transport;
 pub use fixes::{FieldId, Fix, FixOutput, MesoQuantity, NamedFix, RegionSel, Value};
 pub use glam::DVec3;
 pub use interactions::{ForceField, PairEntry, StyleEntry, TaitType};

@@ -4,6 +4,7 @@
 //! in LAMMPS.
 
 pub mod phase_change;
+pub mod transport;
 
 use crate::region::Shape;
 use glam::DVec3;
@@ -56,6 +57,9 @@ pub enum MesoQuantity {
 pub enum Fix {
     /// `fix meso`: velocity Verlet with the extrapolated velocity (reference-physics.md §4.1).
     Meso,
+    /// `fix meso transport P_BG`: `fix meso` with the particles advected by the transport
+    /// velocity of a background pressure ([`transport`]).
+    MesoTransport(transport::Transport),
     /// `fix meso/stationary`: only ρ and e are integrated.
     MesoStationary,
     /// `fix setforce fx fy fz` (`None` = NULL, keep).

@@ -2,6 +2,7 @@
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
 use super::{Simulation, ZeroRates};
+use crate::fixes::transport;
 use crate::halo::Halo;
 use crate::particles::Field;
 use crate::passes::{fused, general, surface_stress};
@@ -151,6 +152,12 @@ impl Simulation {
         );
         self.virial = virial.map(|w| (self.step, w));
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
+        if transport::uses_general_passes(&self.fixes) {
+            let t = &mut self.transport;
+            let sources = self.halo.sources();
+            transport::update(ff, &self.fixes, &self.particles, &self.nlist, sources, t);
+            transport::add_stress(ff, &mut self.particles, &self.nlist, t, self.dt);
+        }
         let t4 = Instant::now();
         self.timings.density += (t1 - t0).as_secs_f64();
         self.timings.colour += (t2 - t1).as_secs_f64();

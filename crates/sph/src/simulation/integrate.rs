@@ -1,4 +1,5 @@
-//! The velocity Verlet of `fix meso` (with the extrapolated velocity ṽ) and
+//! The velocity Verlet of `fix meso` (with the extrapolated velocity ṽ; with `transport`,
+//! the drift with the transport velocity of [`crate::fixes::transport`]) and
 //! `fix meso/stationary`, and `fix dt/reset` at the end of a step.
 
 use super::{Simulation, INTEGRATE_CHUNK};
@@ -13,7 +14,7 @@ impl Simulation {
     pub(super) fn last_integrator(&self) -> Option<usize> {
         self.fixes
             .iter()
-            .rposition(|nf| matches!(nf.fix, Fix::Meso | Fix::MesoStationary))
+            .rposition(|nf| matches!(nf.fix, Fix::Meso | Fix::MesoTransport(_) | Fix::MesoStationary))
     }
 
     /// First half of `fix meso` / `fix meso/stationary`. Returns, when an integrating fix ran
@@ -31,13 +32,17 @@ impl Simulation {
         for (k, nf) in self.fixes.iter().enumerate() {
             let g = nf.group;
             let p = &mut self.particles;
-            let meso = match nf.fix {
-                Fix::Meso => true,
-                Fix::MesoStationary => false,
+            let (meso, transport) = match nf.fix {
+                Fix::Meso => (true, false),
+                Fix::MesoTransport(_) => (true, true),
+                Fix::MesoStationary => (false, false),
                 _ => continue,
             };
             let check = check && k == last;
             let (f, de, drho, mass, mask) = (&p.f, &p.de, &p.drho, &p.mass, &p.mask);
+            // ½Δt ã of the last force evaluation (the order of the particles is that of its
+            // lists: a sort comes after this drift)
+            let shift = &self.transport.accel;
             // blocks of particles, each a plain loop over its slices; one bool per block
             stale |= p.x[..n]
                 .par_chunks_mut(INTEGRATE_CHUNK)
@@ -60,7 +65,11 @@ impl Simulation {
                             let dtfm = dtf / mass[i];
                             vest[i] = v[i] + 2.0 * dtfm * f[i];
                             v[i] += dtfm * f[i];
-                            x[i] += dt * v[i];
+                            if transport {
+                                x[i] += dt * (v[i] + dtf * shift[s + i]);
+                            } else {
+                                x[i] += dt * v[i];
+                            }
                         }
                     }
                     let mut moved = false;
@@ -90,7 +99,7 @@ impl Simulation {
             let g = nf.group;
             let p = &mut self.particles;
             let meso = match nf.fix {
-                Fix::Meso => true,
+                Fix::Meso | Fix::MesoTransport(_) => true,
                 Fix::MesoStationary => false,
                 _ => continue,
             };

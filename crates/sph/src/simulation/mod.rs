@@ -22,6 +22,7 @@ pub use restart::{FullState, Resume};
 
 use crate::domain::Domain;
 use crate::error::{Result, SphError};
+use crate::fixes::transport::{self, TransportScratch};
 use crate::fixes::{Fix, FixOutput, NamedFix};
 use crate::groups::Groups;
 use crate::halo::{Halo, PeriodicHalo};
@@ -225,6 +226,7 @@ pub struct Simulation {
     virial: Option<(u64, DVec3)>,
     fused: Option<Vec<FusedPair>>,
     fscratch: FusedScratch,
+    transport: TransportScratch,
     buf: Vec<f64>,
     /// Per fix (by position): the owned particles of its group, for the list generation and
     /// particle count given (`fix setforce` with constant components; see `post_force`).
@@ -320,6 +322,7 @@ impl Simulation {
             virial: None,
             fused: None,
             fscratch: FusedScratch::default(),
+            transport: TransportScratch::default(),
             buf: Vec::new(),
             fix_lists: Vec::new(),
             fix_out: Vec::new(),
@@ -508,7 +511,8 @@ impl Simulation {
             // wetting: the rigid wall types (interactions::walls)
             ff.detect_rigid_walls(&self.fixes, &self.particles);
         }
-        self.fused = if self.fused_enabled {
+        // the transport velocity is summed by the general passes only
+        self.fused = if self.fused_enabled && !transport::uses_general_passes(&self.fixes) {
             self.forcefield.as_ref().and_then(fused::table)
         } else {
             None
@@ -516,7 +520,7 @@ impl Simulation {
         let n = self.particles.n_local();
         self.particles.clear_ghosts();
         for nf in &self.fixes {
-            if matches!(nf.fix, Fix::Meso) {
+            if matches!(nf.fix, Fix::Meso | Fix::MesoTransport(_)) {
                 let p = &mut self.particles;
                 for i in 0..n {
                     if p.mask[i] & nf.group != 0 {

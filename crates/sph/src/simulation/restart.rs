@@ -145,7 +145,8 @@ impl Simulation {
         if let Some(ff) = self.forcefield.as_mut() {
             ff.detect_rigid_walls(&self.fixes, &self.particles);
         }
-        self.fused = if self.fused_enabled {
+        let general = crate::fixes::transport::uses_general_passes(&self.fixes);
+        self.fused = if self.fused_enabled && !general {
             self.forcefield.as_ref().and_then(super::fused::table)
         } else {
             None
