@@ -4,16 +4,18 @@
 #   bash run.sh                  # nx = 51 particles across the cell (Morris's resolution)
 #   nx=102 bash run.sh           # twice as fine (about 16 times the work)
 #   c=1.154e-3 bash run.sh       # another sound speed (Morris's is 5.77e-4 m/s)
+#   transport=P bash run.sh      # the fluid advected by the transport velocity of background P (Pa)
 #   lmp=/path/to/meniscus bash run.sh
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 nx=${nx:-51}
 c=${c:-5.77e-4}
+transport=${transport:-0}
 dname=${dname:-data-nx${nx}}
 . "$here/../meniscus.sh"
 cd "$here"
 mkdir -p "$dname"
-"$lmp" -in cylinder.lmp -var nx "$nx" -var c "$c" -var dname "$dname" -log none \
+"$lmp" -in cylinder.lmp -var nx "$nx" -var c "$c" -var transport "$transport" -var dname "$dname" -log none \
     | grep '^cylinder:\|^Total wall time'
 
 # The last running average of each line (y in units of L = 0.1 m), then the SPH profile

@@ -14,6 +14,11 @@
 //! stress the continuum gives −σ at any radius; a pressure jump Δp at radius R gives R·Δp.
 //! `probe=1` evaluates them on the initial lattice instead and exits (`pstep=P` then gives the
 //! droplet's particles the mass of a pressure P above the outside's).
+//!
+//! `transport=P` advects the particles with the transport velocity of a background pressure
+//! P (`fix meso transport P`, sph::fixes::transport; `stress=0` leaves its extra stress out);
+//! it is meant with `pb=1`, no background in the momentum equation. `general=1` runs the
+//! general passes (which the transport velocity needs) without it, for a fair comparison.
 use research::{multiphase_stack_with, Phase};
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::*;
@@ -30,6 +35,7 @@ struct Setup {
     hf: f64,
     reference: bool,
     pstep: f64,
+    transport: Option<Transport>,
 }
 
 fn build(s: &Setup) -> Simulation {
@@ -66,7 +72,7 @@ fn build(s: &Setup) -> Simulation {
     sim.add_fix(NamedFix {
         id: "i".into(),
         group: 1,
-        fix: Fix::Meso,
+        fix: s.transport.map_or(Fix::Meso, Fix::MesoTransport),
     });
     sim.dt = timestep::min_of(&[
         timestep::viscous(dx, 1.0, s.ph.eta),
@@ -137,10 +143,15 @@ fn main() {
         hf: num("hf", 3.0),
         reference: kv.get("form").map(String::as_str) == Some("ref"),
         pstep: num("pstep", 0.0),
+        transport: kv.has("transport").then(|| Transport {
+            p_bg: num("transport", 0.0),
+            stress: num("stress", 1.0) != 0.0,
+        }),
     };
     let form = if s.reference { "ref" } else { "corr" };
     let dx = 1.0 / s.nx as f64;
     let mut sim = build(&s);
+    sim.fused_enabled = !kv.has("general");
     if kv.has("probe") {
         sim.setup(&mut NoHooks).unwrap();
         let (all, drop) = radial_force(&sim);
@@ -185,8 +196,13 @@ fn main() {
     let ((st, st_drop), (pr, pr_drop)) = probe(&sim, &s);
     let (total, _) = radial_force(&sim);
     println!(
-        "form {form} c {} R/dx {:.1} steps {n}: R {r:.5} dp {dp:.5} σ/R {exact:.5} err {:+.3}% (against σ/R0 {:+.3}%) umax {:.3e} Ca {:.2e}",
+        "form {form} c {} pb {}{} R/dx {:.1} steps {n}: R {r:.5} dp {dp:.5} σ/R {exact:.5} err {:+.3}% (against σ/R0 {:+.3}%) umax {:.3e} Ca {:.2e}",
         s.ph.c0,
+        s.ph.pb,
+        s.transport.map_or(String::new(), |t| format!(
+            " transport {} stress {}",
+            t.p_bg, t.stress
+        )),
         r / dx,
         100.0 * (dp - exact) / exact,
         100.0 * (dp * s.r0 / s.alpha - 1.0),
