@@ -12,9 +12,12 @@ impl Simulation {
     /// the first half, the blow-up scan after the second), which saves a parallel loop and a
     /// sweep over the positions each.
     pub(super) fn last_integrator(&self) -> Option<usize> {
-        self.fixes
-            .iter()
-            .rposition(|nf| matches!(nf.fix, Fix::Meso | Fix::MesoTransport(_) | Fix::MesoStationary))
+        self.fixes.iter().rposition(|nf| {
+            matches!(
+                nf.fix,
+                Fix::Meso | Fix::MesoTransport(_) | Fix::MesoStationary
+            )
+        })
     }
 
     /// First half of `fix meso` / `fix meso/stationary`. Returns, when an integrating fix ran

@@ -14,7 +14,10 @@ pub fn meso(a: &mut Args) -> Result<Made> {
     if cmd.words[4].text != "transport" {
         return Err(cmd.error_at(
             3,
-            format!("fix meso: unknown keyword '{}' (expected transport)", cmd.words[4].text),
+            format!(
+                "fix meso: unknown keyword '{}' (expected transport)",
+                cmd.words[4].text
+            ),
         ));
     }
     let p_bg = cmd.f64_arg(4, "P_BG")?;
@@ -37,9 +40,7 @@ pub fn meso(a: &mut Args) -> Result<Made> {
                 cmd.arg(k, "yes or no")?;
                 return Err(cmd.error_at(k, "fix meso: stress must be yes or no"));
             }
-            (kw, _) => {
-                return Err(cmd.error_at(k - 1, format!("fix meso: unknown keyword '{kw}'")))
-            }
+            (kw, _) => return Err(cmd.error_at(k - 1, format!("fix meso: unknown keyword '{kw}'"))),
         }
         k += 2;
     }
