@@ -65,7 +65,7 @@ const fn style(
 
 /// Every fix style, in the order of the command table.
 pub const STYLES: &[FixStyle] = &[
-    style("meso", "[transport P_BG [stress yes/no]] (velocity Verlet of x, v, ρ and e, also as `sph`, current LAMMPS's name; transport: particles advected with the transport velocity of background pressure P_BG, general passes only)", integrate::meso),
+    style("meso", "[transport P_BG [stress yes/no]] (velocity Verlet of x, v, ρ and e, also as `sph`, current LAMMPS's name, transport: particles advected with the transport velocity of background pressure P_BG, general passes only)", integrate::meso),
     style("meso/stationary", "(ρ and e only, particles stay put, also as `sph/stationary`)", integrate::stationary),
     style("setforce", "Fx Fy Fz (number, v_ or NULL) [region R]", force::setforce),
     style("addforce", "Fx Fy Fz (number or v_) [region R]", force::addforce),
