@@ -6,7 +6,10 @@
 //!   is fixed by the neighbour list.
 //! * [`surface_stress`]: the corrected per-interface stress and the rigid-wall model of
 //!   `sph/surfacetension`, for either path.
+//! * [`transport`]: the transport velocity of `fix meso transport`, after the general force
+//!   pass (the fused path does not run with it).
 
 pub mod fused;
 pub mod general;
 pub mod surface_stress;
+pub mod transport;

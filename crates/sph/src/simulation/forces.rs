@@ -2,10 +2,9 @@
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
 use super::{Simulation, ZeroRates};
-use crate::fixes::transport;
 use crate::halo::Halo;
 use crate::particles::Field;
-use crate::passes::{fused, general, surface_stress};
+use crate::passes::{fused, general, surface_stress, transport};
 use glam::DVec3;
 use std::time::Instant;
 
@@ -152,7 +151,7 @@ impl Simulation {
         );
         self.virial = virial.map(|w| (self.step, w));
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
-        if transport::uses_general_passes(&self.fixes) {
+        if crate::fixes::transport::uses_general_passes(&self.fixes) {
             let t = &mut self.transport;
             let sources = self.halo.sources();
             transport::update(ff, &self.fixes, &self.particles, &self.nlist, sources, t);

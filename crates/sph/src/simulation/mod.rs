@@ -22,7 +22,7 @@ pub use restart::{FullState, Resume};
 
 use crate::domain::Domain;
 use crate::error::{Result, SphError};
-use crate::fixes::transport::{self, TransportScratch};
+use crate::fixes::transport;
 use crate::fixes::{Fix, FixOutput, NamedFix};
 use crate::groups::Groups;
 use crate::halo::{Halo, PeriodicHalo};
@@ -31,8 +31,8 @@ use crate::neighbors::NeighborList;
 use crate::particles::{Field, ParticleInit, Particles};
 use crate::passes::fused::{self, FusedPair, FusedScratch};
 use crate::passes::general::Scratch;
-use crate::passes::surface_stress;
-use crate::passes::surface_stress::WallScratch;
+use crate::passes::surface_stress::{self, WallScratch};
+use crate::passes::transport::TransportScratch;
 use glam::DVec3;
 use std::time::Instant;
 
