@@ -20,6 +20,7 @@ impl Simulation {
         let n = self.particles.n_local();
         let Some(ff) = self.forcefield.as_ref() else {
             self.zero_rates = ZeroRates::default();
+            self.transport.accel.clear();
             let p = &mut self.particles;
             p.f[..n].iter_mut().for_each(|f| *f = DVec3::ZERO);
             p.drho[..n].iter_mut().for_each(|d| *d = 0.0);

@@ -69,7 +69,9 @@ impl Simulation {
                             vest[i] = v[i] + 2.0 * dtfm * f[i];
                             v[i] += dtfm * f[i];
                             if transport {
-                                x[i] += dt * (v[i] + dtf * shift[s + i]);
+                                // none before the first force evaluation (a resumed run)
+                                let a = shift.get(s + i).copied().unwrap_or_default();
+                                x[i] += dt * (v[i] + dtf * a);
                             } else {
                                 x[i] += dt * v[i];
                             }
