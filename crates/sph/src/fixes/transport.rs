@@ -32,7 +32,8 @@
 //! estimate, which is *not* the transport velocity), and `ṽ − v` is `½Δt ã` of the current
 //! positions. ρ, e, and the viscous velocity differences are as without the option. The
 //! terms are summed after the general force pass only (`passes::transport`): a run with
-//! this fix does not use the fused passes ([`uses_general_passes`]).
+//! this fix does not use the fused passes ([`uses_general_passes`]). `ã` is not stored in a
+//! restart: a resumed run drifts its first step without it.
 
 use crate::fixes::{Fix, NamedFix};
 
