@@ -181,3 +181,98 @@ fn transport_velocity_with_a_tiny_background_is_fix_meso() {
         .fold(0.0, f64::max);
     assert!(worst < 1e-12 * dx, "largest difference {worst:.3e}");
 }
+
+/// Laplace's law Δp = σ/R for a 2-D droplet (R = 0.25 drawn, R/dx = 9, σ = α = 1, ρ = 1 and
+/// η = 0.05 in both phases, c = 10, h = 3dx, R from the droplet's particle volumes, Δp the
+/// mean pressure inside r < R − 2h minus outside r > R + 2h over t ∈ [0.3, 0.6]), once with
+/// the transport velocity (no background in the momentum equation, p_bg = 30ρ₀c²) and once
+/// with `fix meso` and the background ρ₀c² in the equation of state. Tolerance 2.5 % with the
+/// option (measured +1.62 %), and closer to σ/R than without it (+2.62 %): at this
+/// resolution the error is the interface's discretisation (docs/notes/wall-free-journal.md
+/// §4 has R/dx = 12–24).
+#[test]
+fn transport_velocity_static_droplet_laplace_2d() {
+    let run = |transport: bool| {
+        let nx = 36;
+        let dx = 1.0 / nx as f64;
+        let h = 3.0 * dx;
+        let (r0, centre) = (0.25, DVec3::new(0.5, 0.5, 0.0));
+        let mut sim = lattice_box(2, [1.0, 1.0, 1.0], dx, 2, [Boundary::Periodic; 3]);
+        for i in 0..sim.particles.n_local() {
+            if (sim.particles.x[i] - centre).length() < r0 {
+                sim.particles.kind[i] = 2;
+            }
+        }
+        let pb = if transport { 1.0 } else { 0.0 };
+        let ph = Phase {
+            rho0: 1.0,
+            c0: 10.0,
+            eta: 0.05,
+            gamma: 1.0,
+            pb,
+        };
+        let a = vec![vec![0.0; 3], vec![0.0, 0.0, 1.0], vec![0.0, 1.0, 0.0]];
+        multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
+        set_phase_density(&mut sim, 1, 1.0, dx);
+        set_phase_density(&mut sim, 2, 1.0, dx);
+        let fix = if transport {
+            Fix::MesoTransport(Transport {
+                p_bg: 3000.0,
+                stress: true,
+            })
+        } else {
+            Fix::Meso
+        };
+        sim.add_fix(NamedFix {
+            id: "i".into(),
+            group: 1,
+            fix,
+        });
+        sim.dt = timestep::min_of(&[
+            timestep::viscous(dx, 1.0, ph.eta),
+            timestep::capillary(dx, 1.0, 1.0),
+            timestep::acoustic(dx, ph.c0),
+        ]);
+        let n = (0.6 / sim.dt).round() as u64;
+        let (mut dp, mut rad, mut k) = (0.0, 0.0, 0.0);
+        let mut hooks = EachStep(|s: &Simulation| {
+            if s.step <= n / 2 {
+                return;
+            }
+            let p = &s.particles;
+            let mean = |sel: &dyn Fn(f64) -> bool| {
+                let (mut sum, mut m) = (0.0, 0.0);
+                for i in 0..p.n_local() {
+                    if sel((p.x[i] - centre).length()) {
+                        sum += 100.0 * (p.rho[i] - pb);
+                        m += 1.0;
+                    }
+                }
+                sum / m
+            };
+            dp += mean(&|r| r < r0 - 2.0 * h) - mean(&|r| r > r0 + 2.0 * h);
+            let area: f64 = (0..p.n_local())
+                .filter(|&i| p.kind[i] == 2)
+                .map(|i| p.mass[i] / p.rho[i])
+                .sum();
+            rad += (area / std::f64::consts::PI).sqrt();
+            k += 1.0;
+        });
+        sim.run(n, &mut hooks).unwrap();
+        let (dp, r) = (dp / k, rad / k);
+        dp * r - 1.0
+    };
+    let (with, without) = (run(true), run(false));
+    eprintln!("Δp·R/σ − 1: {with:+.4} with the transport velocity, {without:+.4} without");
+    assert!(
+        with.abs() < 0.025,
+        "with the transport velocity: {:+.3} %",
+        100.0 * with
+    );
+    assert!(
+        with.abs() < without.abs(),
+        "closer to σ/R with it ({:+.3} %) than without ({:+.3} %)",
+        100.0 * with,
+        100.0 * without
+    );
+}
