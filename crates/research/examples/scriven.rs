@@ -13,6 +13,13 @@ fn main() {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     let mut model = Model::Enthalpy;
     let mut series = false;
+    let env = |k: &str, d: f64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
+    let (d0, reach) = (env("D0", 0.0), env("REACH", 1.5));
     while let Some(a) = args.first().cloned() {
         match a.as_str() {
             "latent" => model = Model::Latent,
@@ -31,7 +38,27 @@ fn main() {
         r0: 0.5,
         r1: 1.0,
         model,
+        capillary: d0 / n as f64,
+        reach,
     };
+    if let Ok(path) = std::env::var("DUMP") {
+        // the particles at the end: x y type T
+        let c = case(ns[0]);
+        let mut sim = c.build();
+        let steps = ((c.time_of(1.0) - c.time_of(c.r0)) / sim.dt).round() as u64;
+        sim.setup(&mut sph::NoHooks).unwrap();
+        for _ in 0..steps {
+            sim.step(&mut sph::NoHooks).unwrap();
+        }
+        let p = &sim.particles;
+        let mut out = String::new();
+        for i in 0..p.n_local() {
+            let (x, k, t) = (p.x[i], p.kind[i], p.e[i] / p.cv[i]);
+            out += &format!("{} {} {k} {t}\n", x.x, x.y);
+        }
+        std::fs::write(path, out).unwrap();
+        return;
+    }
     if series {
         let r = case(ns[0]).run(50);
         println!("# t R R_exact");

@@ -34,6 +34,10 @@ pub struct Scriven {
     pub r1: f64,
     /// `Model::Enthalpy` (the interface held at T_sat) or `Model::Latent` (for comparison).
     pub model: Model,
+    /// The capillary length of the interface temperature (`capillary d0`; 0: T_sat).
+    pub capillary: f64,
+    /// The phase-change cutoff over dx.
+    pub reach: f64,
 }
 
 impl Scriven {
@@ -162,6 +166,12 @@ impl Scriven {
             self.model,
             "boil",
         );
+        for f in &mut sim.fixes {
+            if let Fix::PhaseChange(pc) = &mut f.fix {
+                pc.capillary = self.capillary;
+                pc.cutoff = self.reach * dx;
+            }
+        }
         sim
     }
 
@@ -327,6 +337,8 @@ mod tests {
             r0: 0.5,
             r1: 1.0,
             model: Model::Enthalpy,
+            capillary: 0.0,
+            reach: 1.5,
         };
         let b2 = s.beta().powi(2);
         assert!((b2 * b2.exp() * e1(b2) - 0.5).abs() < 1e-12, "β² = {b2}");

@@ -263,6 +263,7 @@ pub(crate) fn add_conduction_phase_change(
         stream: Stream::Counter,
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
+        capillary: 0.0,
         state: PhaseChangeState::default(),
     };
     sim.add_fix(NamedFix {

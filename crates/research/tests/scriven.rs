@@ -21,6 +21,8 @@ fn enthalpy_model_keeps_the_books_and_holds_the_interface_at_saturation() {
         r0: 0.5,
         r1: 1.0,
         model: Model::Enthalpy,
+        capillary: 0.0,
+        reach: 1.5,
     };
     let mut sim = case.build();
     sim.setup(&mut NoHooks).unwrap();

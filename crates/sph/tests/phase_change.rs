@@ -38,6 +38,7 @@ fn fix(
         stream: Stream::Counter,
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
+        capillary: 0.0,
         state: PhaseChangeState {
             park: 123456,
             ..Default::default()

@@ -406,25 +406,40 @@ impl Simulation {
         let p = &self.particles;
         let r2 = pc.cutoff * pc.cutoff;
         let held = &pc.state.held;
-        // (particle, its enthalpy H per unit mass, the cv of its nearest vapour neighbour)
-        let moves: Vec<(usize, f64, f64)> = (0..n)
+        let normals = (pc.capillary > 0.0).then(|| self.interface_normals(pc));
+        // (particle, its enthalpy H per unit mass, the cv of its nearest vapour neighbour,
+        // its interface temperature)
+        let moves: Vec<(usize, f64, f64, f64)> = (0..n)
             .into_par_iter()
             .filter_map(|i| {
                 if p.kind[i] != pc.from_type {
                     return None;
                 }
                 let h = p.e[i] + held.get(&p.id[i]).map_or(0.0, |q| q / p.mass[i]);
-                // nothing to hold or give back
-                if h < p.cv[i] * pc.tc && !held.contains_key(&p.id[i]) {
+                // nothing to hold or give back (the interface temperature is known below)
+                let fresh = !held.contains_key(&p.id[i]);
+                let flat = normals.as_ref().is_none_or(|nm| nm[i].is_none());
+                if fresh && flat && h < p.cv[i] * pc.tc {
                     return None;
                 }
-                nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2).map(|cv| (i, h, cv))
+                let cv = nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2)?;
+                let t_i = match &normals {
+                    Some(nm) => {
+                        let kappa = self.curvature(nm, i);
+                        pc.tc + pc.hwv / p.cv[i] * pc.capillary * kappa
+                    }
+                    None => pc.tc,
+                };
+                if fresh && h < p.cv[i] * t_i {
+                    return None;
+                }
+                Some((i, h, cv, t_i))
             })
             .collect();
         let p = &mut self.particles;
         let mut changed = false;
-        for &(i, h, cv) in &moves {
-            let (id, m, sat) = (p.id[i], p.mass[i], p.cv[i] * pc.tc);
+        for &(i, h, cv, t_i) in &moves {
+            let (id, m, sat) = (p.id[i], p.mass[i], p.cv[i] * t_i);
             pc.state.held.remove(&id);
             if h >= sat + pc.hwv {
                 p.kind[i] = pc.to_type;
@@ -450,6 +465,89 @@ impl Simulation {
             self.halo.forward(&mut self.particles, Field::Energy);
         }
         changed
+    }
+}
+
+impl Simulation {
+    /// The unit normals of the vapour's boundary, pointing into the vapour, of the owned
+    /// particles: ∇c/|∇c| of the vapour fraction c (1 for vapour, the held heat over the
+    /// latent heat for liquid), by the kernel over the pair cutoff; `None` where |∇c| < 0.1
+    /// per cutoff (too far from the interface for a direction).
+    fn interface_normals(&self, pc: &PhaseChange) -> Vec<Option<DVec3>> {
+        let p = &self.particles;
+        let h = self.cutoff();
+        let kf: KernelFn = Kernel::Quintic.in_dim(self.domain.dim);
+        // per particle (ghosts included), so that the held heat is looked up once
+        let c: Vec<f64> = (0..p.x.len())
+            .into_par_iter()
+            .map(|j| {
+                if p.kind[j] == pc.to_type {
+                    1.0
+                } else if p.kind[j] == pc.from_type {
+                    let q = pc.state.held.get(&p.id[j]).copied().unwrap_or(0.0);
+                    (q / (p.mass[j] * pc.hwv)).clamp(0.0, 1.0)
+                } else {
+                    f64::NAN
+                }
+            })
+            .collect();
+        (0..p.n_local())
+            .into_par_iter()
+            .map(|i| {
+                let ci = c[i];
+                if ci.is_nan() {
+                    return None;
+                }
+                let mut g = DVec3::ZERO;
+                for &j in self.nlist.of(i) {
+                    let j = j as usize;
+                    let cj = c[j];
+                    // only a mixed neighbourhood has a gradient
+                    if cj == ci || cj.is_nan() {
+                        continue;
+                    }
+                    let d = p.x[i] - p.x[j];
+                    let r = d.length();
+                    if r < h {
+                        g += p.mass[j] / p.rho[j] * (cj - ci) * kf.dw(r, h) / r * d;
+                    }
+                }
+                (g.length() * h >= 0.1).then(|| g / g.length())
+            })
+            .collect()
+    }
+
+    /// The curvature of the vapour's boundary at owned particle `i` (positive round a vapour
+    /// bubble): −∇·n by the kernel over the neighbours with a normal, normalised by the same
+    /// sum's divergence of the position (which is exact for any linear field); 0 without a
+    /// normal at `i`.
+    fn curvature(&self, normals: &[Option<DVec3>], i: usize) -> f64 {
+        let p = &self.particles;
+        let h = self.cutoff();
+        let kf: KernelFn = Kernel::Quintic.in_dim(self.domain.dim);
+        let Some(ni) = normals[i] else {
+            return 0.0;
+        };
+        let (mut num, mut den) = (0.0, 0.0);
+        for &j in self.nlist.of(i) {
+            let j = j as usize;
+            let d = p.x[i] - p.x[j];
+            let r = d.length();
+            if r >= h || r == 0.0 {
+                continue;
+            }
+            let Some(nj) = normals[self.owner(j)] else {
+                continue;
+            };
+            let gw = p.mass[j] / p.rho[j] * kf.dw(r, h) / r * d;
+            num += (nj - ni).dot(gw);
+            den -= d.dot(gw);
+        }
+        if den > 0.0 {
+            -(self.domain.dim as f64) * num / den
+        } else {
+            0.0
+        }
     }
 }
 

@@ -96,6 +96,7 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
         stream: Stream::Counter,
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
+        capillary: 0.0,
         state: PhaseChangeState {
             park: seed,
             ..Default::default()
