@@ -38,6 +38,8 @@ pub struct Scriven {
     pub capillary: f64,
     /// The phase-change cutoff over dx.
     pub reach: f64,
+    /// The least vapour fraction of a new interface particle (`front φ`; 0: any).
+    pub front: f64,
 }
 
 impl Scriven {
@@ -170,6 +172,7 @@ impl Scriven {
             if let Fix::PhaseChange(pc) = &mut f.fix {
                 pc.capillary = self.capillary;
                 pc.cutoff = self.reach * dx;
+                pc.front = self.front;
             }
         }
         sim
@@ -211,6 +214,33 @@ impl Scriven {
             .fold(0.0, f64::max)
     }
 
+    /// Largest |⟨T⟩ − T_exact|/ΔT over rings of width dx beyond R(t) + 2dx, ⟨T⟩ the mean of
+    /// the liquid particles in the ring and T_exact taken at their mean radius: the profile
+    /// itself, without the interface's lattice-scale roughness that the largest single
+    /// particle's error includes.
+    pub fn ring_error(&self, sim: &Simulation, t: f64) -> f64 {
+        let p = &sim.particles;
+        let c = 0.5 * self.side();
+        let rmin = self.radius(t) + 2.0 * self.dx;
+        let rings = ((0.5 * self.side() - rmin) / self.dx).floor().max(0.0) as usize;
+        let mut acc = vec![(0.0, 0.0, 0usize); rings];
+        for i in (0..p.n_local()).filter(|&i| p.kind[i] == LIQUID) {
+            let r = (p.x[i] - DVec3::new(c, c, 0.0)).length();
+            let k = ((r - rmin) / self.dx).floor();
+            if k >= 0.0 && (k as usize) < rings {
+                let a = &mut acc[k as usize];
+                (a.0, a.1, a.2) = (a.0 + p.e[i] / p.cv[i], a.1 + r, a.2 + 1);
+            }
+        }
+        acc.iter()
+            .filter(|a| a.2 > 0)
+            .map(|&(t_sum, r_sum, n)| {
+                let n = n as f64;
+                (t_sum / n - self.temperature(r_sum / n, t)).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// Runs the case until the exact radius is r1, sampling `samples` times: the largest
     /// relative radius error, the profile error at the end, the final radii and the R(t)
     /// samples (t of the exact solution, measured, exact).
@@ -236,6 +266,7 @@ impl Scriven {
         ScrivenResult {
             radius_error,
             profile_error: self.profile_error(&sim, t),
+            ring_error: self.ring_error(&sim, t),
             radius: self.measured_radius(&sim),
             exact: self.radius(t),
             seed_radius: r_seed,
@@ -254,6 +285,8 @@ pub struct ScrivenResult {
     pub radius_error: f64,
     /// max |T − T_exact|/ΔT over the liquid beyond R + 2dx at the end.
     pub profile_error: f64,
+    /// max |⟨T⟩ − T_exact|/ΔT over rings of width dx beyond R + 2dx at the end.
+    pub ring_error: f64,
     /// Measured radius at the end.
     pub radius: f64,
     /// Exact radius at the end.
@@ -339,6 +372,7 @@ mod tests {
             model: Model::Enthalpy,
             capillary: 0.0,
             reach: 1.5,
+            front: 0.0,
         };
         let b2 = s.beta().powi(2);
         assert!((b2 * b2.exp() * e1(b2) - 0.5).abs() < 1e-12, "β² = {b2}");

@@ -264,6 +264,7 @@ pub(crate) fn add_conduction_phase_change(
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
         capillary: 0.0,
+        front: 0.0,
         state: PhaseChangeState::default(),
     };
     sim.add_fix(NamedFix {

@@ -39,6 +39,7 @@ fn fix(
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
         capillary: 0.0,
+        front: 0.0,
         state: PhaseChangeState {
             park: 123456,
             ..Default::default()

@@ -112,7 +112,7 @@ impl PhaseChangeState {
 /// `fix ID group phase_change Tc Tt Hwv dr m_new cutoff from_type to_type N seed
 /// {prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent|enthalpy]
 /// [weights kernel|reference] [random counter|park] [split conserving|half]
-/// [nodonor skip|error] [capillary d0]`.
+/// [nodonor skip|error] [capillary d0] [front φ]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PhaseChange {
     /// Saturation temperature: candidates have `T ≥ Tc`.
@@ -151,6 +151,8 @@ pub struct PhaseChange {
     pub nodonor: NoDonor,
     /// `model enthalpy`: the capillary length d0 of the interface temperature (0: `Tc`).
     pub capillary: f64,
+    /// `model enthalpy`: the least vapour fraction of a new interface particle (0: any).
+    pub front: f64,
     /// What the fix has done and where its stream stands.
     pub state: PhaseChangeState,
 }

@@ -423,6 +423,10 @@ impl Simulation {
                     return None;
                 }
                 let cv = nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2)?;
+                // a liquid particle ahead of a lattice-scale vapour spike is not yet interface
+                if fresh && pc.front > 0.0 && self.vapour_fraction(pc, i) < pc.front {
+                    return None;
+                }
                 let t_i = match &normals {
                     Some(nm) => {
                         let kappa = self.curvature(nm, i);
@@ -515,6 +519,28 @@ impl Simulation {
                 (g.length() * h >= 0.1).then(|| g / g.length())
             })
             .collect()
+    }
+
+    /// The kernel-weighted vapour fraction round owned particle `i` (itself included) over
+    /// the pair cutoff, counting the phase-change fix's two types only.
+    fn vapour_fraction(&self, pc: &PhaseChange, i: usize) -> f64 {
+        let p = &self.particles;
+        let h = self.cutoff();
+        let kf: KernelFn = Kernel::Quintic.in_dim(self.domain.dim);
+        let (mut num, mut den) = (0.0, p.mass[i] / p.rho[i] * kf.w0(h));
+        for &j in self.nlist.of(i) {
+            let j = j as usize;
+            let k = p.kind[j];
+            if k != pc.to_type && k != pc.from_type {
+                continue;
+            }
+            let w = p.mass[j] / p.rho[j] * kf.w((p.x[i] - p.x[j]).length(), h);
+            den += w;
+            if k == pc.to_type {
+                num += w;
+            }
+        }
+        num / den
     }
 
     /// The curvature of the vapour's boundary at owned particle `i` (positive round a vapour

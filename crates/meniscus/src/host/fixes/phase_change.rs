@@ -12,7 +12,7 @@ use sph::Fix;
 /// `fix ID group phase_change Tc Tt Hwv dr m_new cutoff from_type to_type N seed
 /// {P | prob P | ENERGY rate} region RID [attempt n] [units box] [model split|latent|enthalpy]
 /// [weights kernel|reference] [random counter|park] [split conserving|half]
-/// [nodonor skip|error] [reference]`.
+/// [nodonor skip|error] [capillary d0] [front φ] [reference]`.
 pub fn phase_change(a: &mut Args) -> Result<Made> {
     let cmd = a.cmd;
     let err = |i: usize, m: &str| cmd.error_at(i, format!("fix phase_change: {m}"));
@@ -97,6 +97,7 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
         split: Split::Conserving,
         nodonor: NoDonor::Skip,
         capillary: 0.0,
+        front: 0.0,
         state: PhaseChangeState {
             park: seed,
             ..Default::default()
@@ -171,6 +172,19 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
                     _ => return Err(bad()),
                 }
             }
+            "capillary" | "front" => {
+                let v = cmd.f64_arg(k + 1, kw)?;
+                if !(v >= 0.0 && v.is_finite()) {
+                    return Err(err(k + 1, &format!("{kw} must be zero or positive")));
+                }
+                if kw == "capillary" {
+                    pc.capillary = v;
+                } else if v < 1.0 {
+                    pc.front = v;
+                } else {
+                    return Err(err(k + 1, "front (a vapour fraction) must be below 1"));
+                }
+            }
             _ => return Err(err(k, &format!("unknown keyword '{kw}'"))),
         }
         k += 2;
@@ -180,6 +194,9 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
             2,
             "a region is required (region RID), as in the reference",
         ));
+    }
+    if (pc.capillary > 0.0 || pc.front > 0.0) && pc.model != Model::Enthalpy {
+        return Err(err(2, "capillary and front need model enthalpy"));
     }
     if a.st.reference {
         pc = pc.reference();
