@@ -204,6 +204,9 @@ fn bad_phase_change_arguments_give_located_errors() {
         ("5 0.1 region nope", "26:66: error: fix: region 'nope' does not exist"),
         ("5 0.1 region box frob 1", "26:70: error: fix phase_change: unknown keyword 'frob'"),
         ("5 -0.1 region box", "26:55: error: fix phase_change: the probability must be zero or positive"),
+        ("5 0.1 region box capillary -1", "26:80: error: fix phase_change: capillary must be zero or positive"),
+        ("5 0.1 region box model enthalpy front 1.5", "26:91: error: fix phase_change: front (a vapour fraction) must be below 1"),
+        ("5 0.1 region box capillary 0.01", "26:11: error: fix phase_change: capillary and front need model enthalpy"),
     ];
     for (tail, want) in cases {
         let r = Run::new("phase_change_errors")
