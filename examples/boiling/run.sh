@@ -4,6 +4,7 @@
 #   bash run.sh                           # both: wall nx = 40 (across the box), superheated nx = 20 (across R_end)
 #   case=superheated nx=40 bash run.sh    # one case, finer
 #   model=latent bash run.sh              # another model of fix phase_change
+#   capillary=0 front=0 bash run.sh       # model enthalpy without its regularisation (superheated)
 #   lmp=/path/to/meniscus bash run.sh
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -36,9 +37,14 @@ for c in $cases; do
         n=${nx:-20}
         ja=0.5
         beta=$(awk -v ja="$ja" -f beta.awk)
+        # the regularisation of model enthalpy (none for the other models)
+        if [ "$model" = enthalpy ]; then cap=${capillary:-0.05} fr=${front:-0.17}; else cap=0 fr=0; fi
+        reach=${reach:-1.01}
         d=data-superheated-nx$n-$model
+        [ "$model" = enthalpy ] && [ "$cap" = 0 ] && [ "$fr" = 0 ] && d=$d-plain
         mkdir -p "$d"
         "$lmp" -in superheated.lmp -var nx "$n" -var model "$model" -var ja "$ja" -var beta "$beta" \
+            -var capillary "$cap" -var front "$fr" -var reach "$reach" \
             -var dname "$d" -log none | grep '^superheated:\|^Total wall time'
         awk '$1 ~ /^[0-9.]+$/ { e = 100 * ($2 - $3) / $3; if (e < 0) e = -e; if (e > worst) { worst = e; at = $1 } }
              END { printf "superheated: largest |R - R_law|/R_law %.1f %% (at t = %.3f)\n", worst, at }' "$d/radius.dat"

@@ -337,16 +337,23 @@ fn boiling_wall_bubble_grows_over_the_heater() {
     assert!(heater.iter().all(|&t| (t - 1.0).abs() < 1e-9), "{heater:?}");
 }
 
-/// The bubble in superheated liquid (R_end/dx = 6, Ja = 0.5, β = 0.78106): the seed starts on
-/// the law (the first sample within 10 % of it; the count lags by the latent heat the
-/// interface holds) and the run ends where the law reaches R_end = 1 (to 1 %); without β the
-/// script stops with exit status 1 and says why.
+/// The bubble in superheated liquid (R_end/dx = 10, Ja = 0.5, β = 0.78106, `model enthalpy
+/// capillary 0.05dx front 0.17`): Scriven's R = 2β√(αt) at every sample within 5 %
+/// (measured 3.2 %; the research study gives 3.2, 1.7, 1.0 % at R_end/dx = 10, 20, 40, the
+/// error falling as dx), R counting the mass whose latent heat the interface holds
+/// (`f_boil[4]`); the run ends where the law reaches R_end = 1 (to 1 %); without β the script
+/// stops with exit status 1 and says why.
 #[test]
-fn boiling_superheated_bubble_starts_on_scrivens_law() {
-    let vars = [("nx", "6"), ("beta", "0.7810619641")];
+fn boiling_superheated_bubble_follows_scrivens_law() {
+    let vars = [("nx", "10"), ("beta", "0.7810619641")];
     let out = run_example("boiling", "superheated.lmp", &vars);
     let (rows, _) = boiling_rows(&out);
-    assert!((rows[0][1] / rows[0][2] - 1.0).abs() < 0.1, "{:?}", rows[0]);
+    let worst = rows
+        .iter()
+        .map(|r| (r[1] / r[2] - 1.0).abs())
+        .fold(0.0, f64::max);
+    eprintln!("superheated nx 10: largest |R − R_law|/R_law {worst:.4}");
+    assert!(worst < 0.05, "{rows:?}");
     let law = printed(&out, ", law");
     assert!((law - 1.0).abs() < 0.01, "law at the end {law}");
     let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/boiling");

@@ -146,14 +146,15 @@ fix integrate all meso
 ";
 
 /// New particles join the fix's group and every output: thermo `atoms` and `count(bubble)`
-/// (the group starts empty and holds only created particles) grow together, and the dump
-/// lists every particle with its temperature.
+/// (the group starts empty and holds only created particles) grow together, the fix's values
+/// `f_boil[1..4]` count them, and the dump lists every particle with its temperature.
 #[test]
-fn created_particles_reach_thermo_groups_dumps_and_computes() {
+fn created_particles_reach_thermo_groups_dumps_computes_and_fix_values() {
     let script = format!(
         "{BOIL}fix boil bubble phase_change 0 0.1 2 0.05 0.001 0.3 1 2 1 4321 0.05 region box
 variable nb equal count(bubble)
-thermo_style custom step atoms v_nb
+thermo_style custom step atoms v_nb f_boil[1] f_boil[2] f_boil[3] f_boil[4]
+thermo_modify norm no
 thermo 10
 timestep 0.01
 compute t all meso_t/atom
@@ -178,6 +179,12 @@ run 40
             row[2],
             "atoms − 100 = count(bubble): {row:?}"
         );
+        // f_boil: the events, the vapour mass made (m_new each), the latent heat charged
+        // (Hwv = 2 per unit mass) and the held mass (none: the split model holds nothing)
+        assert_eq!(row[3], row[2], "events: {row:?}");
+        assert!((row[4] - 0.001 * row[3]).abs() < 1e-12, "mass: {row:?}");
+        assert!((row[5] - 2.0 * row[4]).abs() < 1e-12, "latent: {row:?}");
+        assert_eq!(row[6], 0.0, "held: {row:?}");
     }
     let last = rows[4][1] as usize;
     assert!(last > 100, "no particle created: {}", r.stdout);

@@ -152,6 +152,28 @@ impl<'a> Ctx<'a> {
                 ))),
             };
         }
+        if let Fix::PhaseChange(pc) = &d.fixes[k].fix {
+            // the running totals: events, vapour mass made, latent heat charged, and the mass
+            // whose latent heat interface particles hold (`model enthalpy`)
+            let s = &pc.state;
+            let v = [
+                s.events as f64,
+                s.mass_created,
+                s.latent,
+                if pc.hwv > 0.0 {
+                    s.held_total() / pc.hwv
+                } else {
+                    0.0
+                },
+            ];
+            return match index {
+                [i] if (1..=4).contains(i) => Ok(Value::Scalar(v[i - 1])),
+                [] => Err(ScriptError::new(format!(
+                    "fix '{id}' gives a vector: use f_{id}[I]"
+                ))),
+                _ => Err(ScriptError::new(format!("f_{id}: index out of range"))),
+            };
+        }
         let (scalar, vector) = match d.fixes[k].fix {
             Fix::Gravity { .. } => (true, false),
             Fix::SetForce { .. } => (false, true),
@@ -185,7 +207,7 @@ impl<'a> Ctx<'a> {
     }
 
     /// Whether `f_ID`/`f_ID[i]` is extensive: the energies and total forces of gravity,
-    /// setforce and addforce are (LAMMPS's extscalar/extvector).
+    /// setforce and addforce are (LAMMPS's extscalar/extvector), and phase_change's totals.
     fn fix_extensive(&self, rest: &str) -> bool {
         let id = rest.split('[').next().unwrap_or(rest);
         self.data.is_some_and(|d| {
@@ -193,7 +215,10 @@ impl<'a> Ctx<'a> {
                 f.id == id
                     && matches!(
                         f.fix,
-                        Fix::Gravity { .. } | Fix::SetForce { .. } | Fix::AddForce { .. }
+                        Fix::Gravity { .. }
+                            | Fix::SetForce { .. }
+                            | Fix::AddForce { .. }
+                            | Fix::PhaseChange(_)
                     )
             })
         })
