@@ -16,6 +16,7 @@ mod forces;
 mod integrate;
 mod neighbours;
 mod phase_change;
+mod phase_front;
 mod restart;
 
 pub use restart::{FullState, Resume};
