@@ -96,3 +96,62 @@ impl Out {
         self
     }
 }
+
+/// The rows of the first thermo table of a run's output (the line after `Step ...` up to the
+/// first line that is not all numbers; progress lines `[...]` skipped).
+pub fn thermo_rows(stdout: &str) -> Vec<Vec<f64>> {
+    let mut rows = Vec::new();
+    let mut inside = false;
+    for line in stdout.lines() {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        if w.first() == Some(&"Step") {
+            inside = true;
+            continue;
+        }
+        if !inside || line.starts_with('[') {
+            continue;
+        }
+        match w
+            .iter()
+            .map(|x| x.parse::<f64>())
+            .collect::<Result<Vec<_>, _>>()
+        {
+            Ok(v) if !v.is_empty() => rows.push(v),
+            _ => break,
+        }
+    }
+    rows
+}
+
+/// Runs `script` and asserts that the columns `cols` (0 is the step) of every row of its
+/// first thermo table equal `want` (rows of all columns as `whose` printed them; the run may
+/// print fewer columns when `cols` skips them), compared as numbers read from the printed
+/// text. Returns the run's standard output.
+pub fn assert_thermo_digits(
+    name: &str,
+    script: &str,
+    cols: &[usize],
+    want: &str,
+    whose: &str,
+) -> String {
+    let out = Run::new(name).script(script).run(&[]);
+    out.ok();
+    let got = thermo_rows(&out.stdout);
+    let want: Vec<Vec<f64>> = want
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(got.len(), want.len(), "{name}: thermo rows\n{}", out.stdout);
+    for (g, w) in got.iter().zip(&want) {
+        for &c in cols {
+            assert_eq!(
+                g[c], w[c],
+                "{name}: step {} column {c}: meniscus {} {whose} {}\n{}",
+                w[0], g[c], w[c], out.stdout
+            );
+        }
+    }
+    out.stdout
+}

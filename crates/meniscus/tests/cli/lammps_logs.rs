@@ -9,58 +9,13 @@
 //! Tolerance: none. A value is compared with the log's printed text (8 significant digits)
 //! after both are read as numbers, so a test fails at the first digit that differs.
 
-use crate::common::Run;
-
-/// The rows of the first thermo table of a run's output.
-fn thermo(stdout: &str) -> Vec<Vec<f64>> {
-    let mut rows = Vec::new();
-    let mut inside = false;
-    for line in stdout.lines() {
-        let w: Vec<&str> = line.split_whitespace().collect();
-        if w.first() == Some(&"Step") {
-            inside = true;
-            continue;
-        }
-        if !inside || line.starts_with('[') {
-            continue;
-        }
-        match w
-            .iter()
-            .map(|x| x.parse::<f64>())
-            .collect::<Result<Vec<_>, _>>()
-        {
-            Ok(v) if !v.is_empty() => rows.push(v),
-            _ => break,
-        }
-    }
-    rows
-}
+use crate::common::{assert_thermo_digits, thermo_rows as thermo, Run};
 
 /// Runs `script` and asserts that the columns `cols` (0 is the step) of the rows of the
 /// first thermo table equal `log` (the log's rows as it prints them, every column), row by
-/// row; the run may print fewer columns than the log when `cols` skips them. Returns the
-/// run's standard output.
+/// row. Returns the run's standard output.
 fn assert_log_rows(name: &str, script: &str, cols: &[usize], log: &str) -> String {
-    let out = Run::new(name).script(script).run(&[]);
-    out.ok();
-    let got = thermo(&out.stdout);
-    let want: Vec<Vec<f64>> = log
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
-        .collect();
-    assert_eq!(got.len(), want.len(), "{name}: thermo rows\n{}", out.stdout);
-    for (g, w) in got.iter().zip(&want) {
-        for &c in cols {
-            assert_eq!(
-                g[c], w[c],
-                "{name}: step {} column {c}: meniscus {} LAMMPS's log {}\n{}",
-                w[0], g[c], w[c], out.stdout
-            );
-        }
-    }
-    out.stdout
+    assert_thermo_digits(name, script, cols, log, "LAMMPS's log")
 }
 
 /// The counts of the `Created N atoms` and `N settings made` lines, in order.

@@ -11,58 +11,13 @@
 //! the digits apart, the test is ignored with the reason; the lead switches it on when the
 //! difference is removed or switched off.
 
-use crate::common::Run;
-
-/// The rows of the first thermo table of a run's output (the line after `Step ...` up to the
-/// first line that is not all numbers).
-fn thermo(stdout: &str) -> Vec<Vec<f64>> {
-    let mut rows = Vec::new();
-    let mut inside = false;
-    for line in stdout.lines() {
-        let w: Vec<&str> = line.split_whitespace().collect();
-        if w.first() == Some(&"Step") {
-            inside = true;
-            continue;
-        }
-        if !inside || line.starts_with('[') {
-            continue;
-        }
-        match w
-            .iter()
-            .map(|x| x.parse::<f64>())
-            .collect::<Result<Vec<_>, _>>()
-        {
-            Ok(v) if !v.is_empty() => rows.push(v),
-            _ => break,
-        }
-    }
-    rows
-}
+use crate::common::{assert_thermo_digits, thermo_rows as thermo, Run};
 
 /// Runs `script` and asserts that the thermo columns `cols` (0 is the step) of every row
 /// equal the reference's printed `want` (rows of all columns, as the reference prints them).
 /// Returns the run's standard output.
 fn assert_thermo(name: &str, script: &str, cols: &[usize], want: &str) -> String {
-    let out = Run::new(name).script(script).run(&[]);
-    out.ok();
-    let got = thermo(&out.stdout);
-    let want: Vec<Vec<f64>> = want
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
-        .collect();
-    assert_eq!(got.len(), want.len(), "thermo rows\n{}", out.stdout);
-    for (g, w) in got.iter().zip(&want) {
-        for &c in cols {
-            assert_eq!(
-                g[c], w[c],
-                "{name}: step {} column {c}: meniscus {} reference {}\n{}",
-                w[0], g[c], w[c], out.stdout
-            );
-        }
-    }
-    out.stdout
+    assert_thermo_digits(name, script, cols, want, "reference")
 }
 
 /// The particles each `create_atoms` reports.
