@@ -146,14 +146,15 @@ fix integrate all meso
 ";
 
 /// New particles join the fix's group and every output: thermo `atoms` and `count(bubble)`
-/// (the group starts empty and holds only created particles) grow together, and the dump
-/// lists every particle with its temperature.
+/// (the group starts empty and holds only created particles) grow together, the fix's values
+/// `f_boil[1..4]` count them, and the dump lists every particle with its temperature.
 #[test]
-fn created_particles_reach_thermo_groups_dumps_and_computes() {
+fn created_particles_reach_thermo_groups_dumps_computes_and_fix_values() {
     let script = format!(
         "{BOIL}fix boil bubble phase_change 0 0.1 2 0.05 0.001 0.3 1 2 1 4321 0.05 region box
 variable nb equal count(bubble)
-thermo_style custom step atoms v_nb
+thermo_style custom step atoms v_nb f_boil[1] f_boil[2] f_boil[3] f_boil[4]
+thermo_modify norm no
 thermo 10
 timestep 0.01
 compute t all meso_t/atom
@@ -178,6 +179,12 @@ run 40
             row[2],
             "atoms − 100 = count(bubble): {row:?}"
         );
+        // f_boil: the events, the vapour mass made (m_new each), the latent heat charged
+        // (Hwv = 2 per unit mass) and the held mass (none: the split model holds nothing)
+        assert_eq!(row[3], row[2], "events: {row:?}");
+        assert!((row[4] - 0.001 * row[3]).abs() < 1e-12, "mass: {row:?}");
+        assert!((row[5] - 2.0 * row[4]).abs() < 1e-12, "latent: {row:?}");
+        assert_eq!(row[6], 0.0, "held: {row:?}");
     }
     let last = rows[4][1] as usize;
     assert!(last > 100, "no particle created: {}", r.stdout);
@@ -204,6 +211,9 @@ fn bad_phase_change_arguments_give_located_errors() {
         ("5 0.1 region nope", "26:66: error: fix: region 'nope' does not exist"),
         ("5 0.1 region box frob 1", "26:70: error: fix phase_change: unknown keyword 'frob'"),
         ("5 -0.1 region box", "26:55: error: fix phase_change: the probability must be zero or positive"),
+        ("5 0.1 region box capillary -1", "26:80: error: fix phase_change: capillary must be zero or positive"),
+        ("5 0.1 region box model enthalpy front 1.5", "26:91: error: fix phase_change: front (a vapour fraction) must be below 1"),
+        ("5 0.1 region box capillary 0.01", "26:11: error: fix phase_change: capillary and front need model enthalpy"),
     ];
     for (tail, want) in cases {
         let r = Run::new("phase_change_errors")

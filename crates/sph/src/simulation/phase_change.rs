@@ -106,7 +106,7 @@ impl Simulation {
     }
 
     /// The owner of particle `j` (itself, or a ghost's source).
-    fn owner(&self, j: usize) -> usize {
+    pub(super) fn owner(&self, j: usize) -> usize {
         let n = self.particles.n_local();
         if j < n {
             j
@@ -406,25 +406,44 @@ impl Simulation {
         let p = &self.particles;
         let r2 = pc.cutoff * pc.cutoff;
         let held = &pc.state.held;
-        // (particle, its enthalpy H per unit mass, the cv of its nearest vapour neighbour)
-        let moves: Vec<(usize, f64, f64)> = (0..n)
+        let normals = (pc.capillary > 0.0).then(|| self.interface_normals(pc));
+        // (particle, its enthalpy H per unit mass, the cv of its nearest vapour neighbour,
+        // its interface temperature)
+        let moves: Vec<(usize, f64, f64, f64)> = (0..n)
             .into_par_iter()
             .filter_map(|i| {
                 if p.kind[i] != pc.from_type {
                     return None;
                 }
                 let h = p.e[i] + held.get(&p.id[i]).map_or(0.0, |q| q / p.mass[i]);
-                // nothing to hold or give back
-                if h < p.cv[i] * pc.tc && !held.contains_key(&p.id[i]) {
+                // nothing to hold or give back (the interface temperature is known below)
+                let fresh = !held.contains_key(&p.id[i]);
+                let flat = normals.as_ref().is_none_or(|nm| nm[i].is_none());
+                if fresh && flat && h < p.cv[i] * pc.tc {
                     return None;
                 }
-                nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2).map(|cv| (i, h, cv))
+                let cv = nearest_cv(p, self.nlist.of(i), i, pc.to_type, r2)?;
+                // a liquid particle ahead of a lattice-scale vapour spike is not yet interface
+                if fresh && pc.front > 0.0 && self.vapour_fraction(pc, i) < pc.front {
+                    return None;
+                }
+                let t_i = match &normals {
+                    Some(nm) => {
+                        let kappa = self.curvature(nm, i);
+                        pc.tc + pc.hwv / p.cv[i] * pc.capillary * kappa
+                    }
+                    None => pc.tc,
+                };
+                if fresh && h < p.cv[i] * t_i {
+                    return None;
+                }
+                Some((i, h, cv, t_i))
             })
             .collect();
         let p = &mut self.particles;
         let mut changed = false;
-        for &(i, h, cv) in &moves {
-            let (id, m, sat) = (p.id[i], p.mass[i], p.cv[i] * pc.tc);
+        for &(i, h, cv, t_i) in &moves {
+            let (id, m, sat) = (p.id[i], p.mass[i], p.cv[i] * t_i);
             pc.state.held.remove(&id);
             if h >= sat + pc.hwv {
                 p.kind[i] = pc.to_type;
