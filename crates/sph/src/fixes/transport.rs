@@ -23,7 +23,7 @@
 //!   extra stress `A = ρ v ⊗ (ṽ − v)` (the momentum carried by the difference between the
 //!   advection and the material velocity; `stress no` leaves it out, as it is of the order
 //!   of Δt·p_bg);
-//! - the step, kick–drift–kick as in Adami et al. (§3.4 there):
+//! - the step, kick–drift–kick as in Adami et al.:
 //!   `v^{n+½} = v^n + ½Δt a^n`, `ṽ^{n+½} = v^{n+½} + ½Δt ã^n`,
 //!   `x^{n+1} = x^n + Δt ṽ^{n+½}`, then the forces and `ã^{n+1}` at `x^{n+1}`, and
 //!   `v^{n+1} = v^{n+½} + ½Δt a^{n+1}`.
