@@ -36,6 +36,35 @@ fn pair_kernel<'a>(
     Some((&kernels[t.term], t.h))
 }
 
+/// Calls `body(j, r_ij, g)` for every neighbour j of owned particle i within the pair's
+/// cutoff, with `g = (V_i² + V_j²) F(r_ij)` (`∇_i W_ij = F r_ij`), the factor both sums share.
+#[inline(always)]
+fn each_pair(
+    ff: &ForceField,
+    kernels: &[KernelFn],
+    p: &Particles,
+    nl: &NeighborList,
+    i: usize,
+    mut body: impl FnMut(usize, DVec3, f64),
+) {
+    let (x, mass, rho, kind) = (&p.x, &p.mass, &p.rho, &p.kind);
+    let ti = kind[i] as usize;
+    let vol_i = mass[i] / rho[i];
+    for &j in nl.of(i) {
+        let j = j as usize;
+        let Some((kern, h)) = pair_kernel(ff, kernels, ti, kind[j] as usize) else {
+            continue;
+        };
+        let d = x[i] - x[j];
+        let r2 = d.length_squared();
+        if r2 >= h * h {
+            continue;
+        }
+        let vol_j = mass[j] / rho[j];
+        body(j, d, (vol_i * vol_i + vol_j * vol_j) * kern.f(r2.sqrt(), h));
+    }
+}
+
 /// `ã` and the stress flags of every owned particle of the fixes' groups, then of the
 /// ghosts (copied from their sources), from the current positions and densities.
 pub(crate) fn update(
@@ -52,7 +81,6 @@ pub(crate) fn update(
         .iter()
         .map(|f| f.kernel.in_dim(ff.dim))
         .collect();
-    let (x, mass, rho, kind) = (&p.x, &p.mass, &p.rho, &p.kind);
     s.unit.resize(n, DVec3::ZERO);
     s.unit
         .par_chunks_mut(CHUNK)
@@ -60,23 +88,9 @@ pub(crate) fn update(
         .for_each(|(c, out)| {
             for (k, o) in out.iter_mut().enumerate() {
                 let i = c * CHUNK + k;
-                let ti = kind[i] as usize;
-                let vol_i = mass[i] / rho[i];
                 let mut acc = DVec3::ZERO;
-                for &j in nl.of(i) {
-                    let j = j as usize;
-                    let Some((kern, h)) = pair_kernel(ff, &kernels, ti, kind[j] as usize) else {
-                        continue;
-                    };
-                    let d = x[i] - x[j];
-                    let r2 = d.length_squared();
-                    if r2 >= h * h {
-                        continue;
-                    }
-                    let vol_j = mass[j] / rho[j];
-                    acc += ((vol_i * vol_i + vol_j * vol_j) * kern.f(r2.sqrt(), h)) * d;
-                }
-                *o = acc / mass[i];
+                each_pair(ff, &kernels, p, nl, i, |_, d, g| acc += g * d);
+                *o = acc / p.mass[i];
             }
         });
     let total = p.n_total();
@@ -121,41 +135,30 @@ pub(crate) fn add_stress(
         .map(|f| f.kernel.in_dim(ff.dim))
         .collect();
     let dtf = 0.5 * dt;
-    let (x, mass, rho, kind, vest) = (&p.x, &p.mass, &p.rho, &p.kind, &p.vest);
     // A_i·e = a_i (s_i·e): a = ρ v, s = ṽ − v (zero where the stress is off)
-    let part = |i: usize| -> (DVec3, DVec3) {
+    let part = |p: &Particles, i: usize| -> (DVec3, DVec3) {
         if s.stress[i] {
-            (rho[i] * vest[i], dtf * s.accel[i])
+            (p.rho[i] * p.vest[i], dtf * s.accel[i])
         } else {
             (DVec3::ZERO, DVec3::ZERO)
         }
     };
-    p.f[..n]
+    let mut f = std::mem::take(&mut p.f);
+    let q: &Particles = p;
+    f[..n]
         .par_chunks_mut(CHUNK)
         .enumerate()
         .for_each(|(c, out)| {
             for (k, fi) in out.iter_mut().enumerate() {
                 let i = c * CHUNK + k;
-                let ti = kind[i] as usize;
-                let vol_i = mass[i] / rho[i];
-                let (a_i, s_i) = part(i);
+                let (a_i, s_i) = part(q, i);
                 let mut acc = DVec3::ZERO;
-                for &j in nl.of(i) {
-                    let j = j as usize;
-                    let Some((kern, h)) = pair_kernel(ff, &kernels, ti, kind[j] as usize) else {
-                        continue;
-                    };
-                    let d = x[i] - x[j];
-                    let r2 = d.length_squared();
-                    if r2 >= h * h {
-                        continue;
-                    }
-                    let (a_j, s_j) = part(j);
-                    let vol_j = mass[j] / rho[j];
-                    let g = (vol_i * vol_i + vol_j * vol_j) * kern.f(r2.sqrt(), h);
+                each_pair(ff, &kernels, q, nl, i, |j, d, g| {
+                    let (a_j, s_j) = part(q, j);
                     acc += (0.5 * g) * (a_i * s_i.dot(d) + a_j * s_j.dot(d));
-                }
+                });
                 *fi += acc;
             }
         });
+    p.f = f;
 }
