@@ -14,9 +14,7 @@
 //! The front is measured from the energy balance: δ = (vapour mass + absorbed latent heat of
 //! the liquid / h_lv) / (ρ L_y), continuous in time.
 
-use sph::fixes::phase_change::{
-    Chance, Model, NoDonor, PhaseChange, PhaseChangeState, Split, Stream, Weights,
-};
+use sph::fixes::phase_change::{Chance, Model, PhaseChange};
 use sph::*;
 
 /// The case: Stefan number, resolution, the initial layer and the span of the run.
@@ -246,26 +244,12 @@ pub(crate) fn add_conduction_phase_change(
         fix: Fix::MesoStationary,
     });
     let pc = PhaseChange {
-        tc: 0.0,
-        tt: 0.0,
-        hwv: hlv,
         dr: 0.5 * dx,
         m_new: dx * dx,
         cutoff: 1.5 * dx,
-        from_type: LIQUID,
-        to_type: VAPOUR,
-        every: 1,
         seed: 1,
-        chance: Chance::Prob(1.0),
-        attempts: 10,
         model,
-        weights: Weights::Kernel,
-        stream: Stream::Counter,
-        split: Split::Conserving,
-        nodonor: NoDonor::Skip,
-        capillary: 0.0,
-        front: 0.0,
-        state: PhaseChangeState::default(),
+        ..PhaseChange::new(0.0, 0.0, hlv, LIQUID, VAPOUR, Chance::Prob(1.0))
     };
     sim.add_fix(NamedFix {
         id: id.into(),

@@ -5,9 +5,7 @@
 mod common;
 
 use common::lattice_box;
-use sph::fixes::phase_change::{
-    Chance, Model, NoDonor, PhaseChange, PhaseChangeState, Split, Stream, Weights,
-};
+use sph::fixes::phase_change::{Chance, NoDonor, PhaseChange, PhaseChangeState, Split, Stream};
 use sph::*;
 
 /// The fix as the reference's syntax gives it with this engine's defaults.
@@ -21,30 +19,12 @@ fn fix(
     chance: Chance,
 ) -> PhaseChange {
     PhaseChange {
-        tc,
-        tt,
-        hwv,
         dr,
         m_new,
         cutoff,
-        from_type: 1,
-        to_type: 2,
-        every: 1,
-        seed: 123456,
-        chance,
-        attempts: 10,
-        model: Model::Split,
-        weights: Weights::Kernel,
-        stream: Stream::Counter,
-        split: Split::Conserving,
-        nodonor: NoDonor::Skip,
-        capillary: 0.0,
-        front: 0.0,
-        state: PhaseChangeState {
-            park: 123456,
-            ..Default::default()
-        },
+        ..PhaseChange::new(tc, tt, hwv, 1, 2, chance)
     }
+    .seeded(123456)
 }
 
 fn add(sim: &mut Simulation, id: &str, group: u32, f: Fix) {

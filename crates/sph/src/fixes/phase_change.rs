@@ -158,6 +158,42 @@ pub struct PhaseChange {
 }
 
 impl PhaseChange {
+    /// The fix between types `from_type` → `to_type` with this engine's defaults: split
+    /// model, kernel donor weights, counter stream, energy-conserving split, no-donor events
+    /// skipped, 10 attempts, every step, seed 0, no capillary or front regularisation;
+    /// `dr`, `m_new` and `cutoff` 0 (set them with struct update syntax).
+    pub fn new(tc: f64, tt: f64, hwv: f64, from_type: u32, to_type: u32, chance: Chance) -> Self {
+        PhaseChange {
+            tc,
+            tt,
+            hwv,
+            dr: 0.0,
+            m_new: 0.0,
+            cutoff: 0.0,
+            from_type,
+            to_type,
+            every: 1,
+            seed: 0,
+            chance,
+            attempts: 10,
+            model: Model::Split,
+            weights: Weights::Kernel,
+            stream: Stream::Counter,
+            split: Split::Conserving,
+            nodonor: NoDonor::Skip,
+            capillary: 0.0,
+            front: 0.0,
+            state: PhaseChangeState::default(),
+        }
+    }
+
+    /// The fix with `seed`, its Park–Miller stream starting there as the reference's does.
+    pub fn seeded(mut self, seed: i64) -> Self {
+        self.seed = seed;
+        self.state.park = seed;
+        self
+    }
+
     /// The fix with the reference's choices where this engine differs (for tests of the
     /// reference's numbers); every other field as given.
     pub fn reference(mut self) -> Self {

@@ -4,9 +4,7 @@
 
 use super::{Args, Made};
 use lmp_script::Result;
-use sph::fixes::phase_change::{
-    Chance, Model, NoDonor, PhaseChange, PhaseChangeState, Split, Stream, Weights,
-};
+use sph::fixes::phase_change::{Chance, Model, NoDonor, PhaseChange, Split, Stream, Weights};
 use sph::Fix;
 
 /// `fix ID group phase_change Tc Tt Hwv dr m_new cutoff from_type to_type N seed
@@ -79,30 +77,13 @@ pub fn phase_change(a: &mut Args) -> Result<Made> {
     };
     k += 1;
     let mut pc = PhaseChange {
-        tc,
-        tt,
-        hwv,
         dr,
         m_new,
         cutoff,
-        from_type,
-        to_type,
         every: every as u64,
-        seed,
-        chance,
-        attempts: 10,
-        model: Model::Split,
-        weights: Weights::Kernel,
-        stream: Stream::Counter,
-        split: Split::Conserving,
-        nodonor: NoDonor::Skip,
-        capillary: 0.0,
-        front: 0.0,
-        state: PhaseChangeState {
-            park: seed,
-            ..Default::default()
-        },
-    };
+        ..PhaseChange::new(tc, tt, hwv, from_type, to_type, chance)
+    }
+    .seeded(seed);
     let mut region = false;
     while k + 1 < cmd.words.len() {
         let kw = cmd.words[k + 1].text.as_str();
