@@ -60,19 +60,11 @@ impl Scriven {
         );
         let f = |b: f64| b * b * (b * b).exp() * e1(b * b) - self.ja;
         // f rises from −Ja at 0 towards 1 − Ja
-        let (mut a, mut b) = (1e-8, 1.0);
+        let mut b = 1.0;
         while f(b) < 0.0 {
             b *= 2.0;
         }
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if f(m) > 0.0 {
-                b = m
-            } else {
-                a = m
-            }
-        }
-        0.5 * (a + b)
+        crate::stefan::bisect(f, 1e-8, b)
     }
 
     /// Exact radius at time t (since the start of the exact solution).

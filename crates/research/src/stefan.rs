@@ -46,16 +46,7 @@ impl Stefan {
     /// λ of the exact solution.
     pub fn lambda(&self) -> f64 {
         let f = |l: f64| l * (l * l).exp() * erf(l) - self.st / std::f64::consts::PI.sqrt();
-        let (mut a, mut b) = (0.0, 3.0);
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if f(m) > 0.0 {
-                b = m
-            } else {
-                a = m
-            }
-        }
-        0.5 * (a + b)
+        bisect(f, 0.0, 3.0)
     }
 
     /// The time at which the exact front is at δ₀.
@@ -256,6 +247,19 @@ pub(crate) fn add_conduction_phase_change(
         group,
         fix: Fix::PhaseChange(Box::new(pc)),
     });
+}
+
+/// The root of `f`, negative at `a` and positive at `b`, by 200 bisections (to round-off).
+pub(crate) fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if f(m) > 0.0 {
+            b = m
+        } else {
+            a = m
+        }
+    }
+    0.5 * (a + b)
 }
 
 #[cfg(test)]
