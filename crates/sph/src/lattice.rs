@@ -115,16 +115,6 @@ impl Lattice {
         let (i0, i1) = range(0);
         let (j0, j1) = range(1);
         let (k0, k1) = range(2);
-        let inside = |x: f64, a: usize| -> bool {
-            if a >= dim {
-                return true;
-            }
-            if closed_hi[a] {
-                x >= lo[a] - eps && x <= hi[a] + eps
-            } else {
-                x >= lo[a] - eps && x < hi[a] - eps
-            }
-        };
         for k in k0..=k1 {
             for j in j0..=j1 {
                 for i in i0..=i1 {
@@ -142,7 +132,7 @@ impl Lattice {
                             (j as f64 + b[1] + self.origin[1]) * sp.y,
                             z,
                         );
-                        if (0..3).all(|a| inside(p[a], a)) {
+                        if in_bounds(p, lo, hi, dim, closed_hi, eps) {
                             out.push(p);
                         }
                     }
@@ -151,6 +141,25 @@ impl Lattice {
         }
         out
     }
+}
+
+/// LAMMPS's rule for a lattice point `p` in the box `[lo, hi)` on each of the first `dim`
+/// axes, `[lo, hi]` where `closed_hi` (a non-periodic upper face), within `eps`.
+pub fn in_bounds(
+    p: DVec3,
+    lo: DVec3,
+    hi: DVec3,
+    dim: usize,
+    closed_hi: [bool; 3],
+    eps: f64,
+) -> bool {
+    (0..dim).all(|a| {
+        if closed_hi[a] {
+            p[a] >= lo[a] - eps && p[a] <= hi[a] + eps
+        } else {
+            p[a] >= lo[a] - eps && p[a] < hi[a] - eps
+        }
+    })
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! atoms at fractions of it, as LAMMPS defines it, and [`AnyLattice`], the lattice a session
 //! holds (one of the engine's styles or a custom one).
 
-use sph::lattice::Lattice;
+use sph::lattice::{in_bounds, Lattice};
 use sph::DVec3;
 
 /// A `lattice custom` cell.
@@ -86,16 +86,6 @@ impl CustomLattice {
             }
             (ulo[a].floor() as i64 - 1, uhi[a].ceil() as i64 + 1)
         };
-        let inside = |x: f64, a: usize| -> bool {
-            if a >= dim {
-                return true;
-            }
-            if closed_hi[a] {
-                x >= lo[a] - eps && x <= hi[a] + eps
-            } else {
-                x >= lo[a] - eps && x < hi[a] - eps
-            }
-        };
         let ((i0, i1), (j0, j1), (k0, k1)) = (range(0), range(1), range(2));
         let mut out = Vec::new();
         for k in k0..=k1 {
@@ -104,7 +94,7 @@ impl CustomLattice {
                     for b in &self.basis {
                         let cell = DVec3::new(i as f64, j as f64, k as f64);
                         let p = self.to_box(cell + *b) + shift;
-                        if (0..3).all(|a| inside(p[a], a)) {
+                        if in_bounds(p, lo, hi, dim, closed_hi, eps) {
                             out.push(p);
                         }
                     }
