@@ -22,6 +22,8 @@ pub(crate) struct TransportScratch {
     stress: Vec<bool>,
     /// `Σ_j (V_i² + V_j²) ∇W_ij / m_i` of the owned particles.
     unit: Vec<DVec3>,
+    /// The force terms' kernels in this dimension (set by [`update`]).
+    kernels: Vec<KernelFn>,
 }
 
 /// The kernel and cutoff of the first force term of the pair (types `ti`, `tj`).
@@ -76,12 +78,13 @@ pub(crate) fn update(
     s: &mut TransportScratch,
 ) {
     let n = p.n_local();
-    let kernels: Vec<KernelFn> = ff
-        .force_styles
-        .iter()
-        .map(|f| f.kernel.in_dim(ff.dim))
-        .collect();
+    // the force terms' kernels, kept for the stress sum of the same step (no allocation
+    // once the scratch has grown)
+    s.kernels.clear();
+    s.kernels
+        .extend(ff.force_styles.iter().map(|f| f.kernel.in_dim(ff.dim)));
     s.unit.resize(n, DVec3::ZERO);
+    let kernels = &s.kernels;
     s.unit
         .par_chunks_mut(CHUNK)
         .enumerate()
@@ -89,7 +92,7 @@ pub(crate) fn update(
             for (k, o) in out.iter_mut().enumerate() {
                 let i = c * CHUNK + k;
                 let mut acc = DVec3::ZERO;
-                each_pair(ff, &kernels, p, nl, i, |_, d, g| acc += g * d);
+                each_pair(ff, kernels, p, nl, i, |_, d, g| acc += g * d);
                 *o = acc / p.mass[i];
             }
         });
@@ -129,11 +132,7 @@ pub(crate) fn add_stress(
         return;
     }
     let n = p.n_local();
-    let kernels: Vec<KernelFn> = ff
-        .force_styles
-        .iter()
-        .map(|f| f.kernel.in_dim(ff.dim))
-        .collect();
+    let kernels = &s.kernels;
     let dtf = 0.5 * dt;
     // A_i·e = a_i (s_i·e): a = ρ v, s = ṽ − v (zero where the stress is off)
     let part = |p: &Particles, i: usize| -> (DVec3, DVec3) {
@@ -153,7 +152,7 @@ pub(crate) fn add_stress(
                 let i = c * CHUNK + k;
                 let (a_i, s_i) = part(q, i);
                 let mut acc = DVec3::ZERO;
-                each_pair(ff, &kernels, q, nl, i, |j, d, g| {
+                each_pair(ff, kernels, q, nl, i, |j, d, g| {
                     let (a_j, s_j) = part(q, j);
                     acc += (0.5 * g) * (a_i * s_i.dot(d) + a_j * s_j.dot(d));
                 });
