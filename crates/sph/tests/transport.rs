@@ -276,3 +276,32 @@ fn transport_velocity_static_droplet_laplace_2d() {
         100.0 * without
     );
 }
+
+/// A restored state with the transport velocity, whose last acceleration a restart does not
+/// store, is set up afresh: its continuation equals the same state set up afresh bit for bit
+/// (resuming from the stored forces with no acceleration would drift the first step
+/// differently).
+#[test]
+fn transport_velocity_restored_state_is_set_up_afresh() {
+    let transport = Fix::MesoTransport(Transport {
+        p_bg: 100.0,
+        stress: true,
+    });
+    let mut sim = disordered_box(12, 0.15, 10.0, transport);
+    sim.run(10, &mut NoHooks).unwrap();
+    let state = sim.full_state();
+    let continue_from = |resume: bool| {
+        let mut b = Simulation::from_full_state(state.clone()).unwrap();
+        b.forcefield = sim.forcefield.clone();
+        for f in &sim.fixes {
+            b.add_fix(f.clone());
+        }
+        assert!(b.will_resume(), "the state offers a continuation");
+        if !resume {
+            b.discard_resume();
+        }
+        b.run(5, &mut NoHooks).unwrap();
+        b.particles.x[..b.particles.n_local()].to_vec()
+    };
+    assert_eq!(continue_from(true), continue_from(false));
+}

@@ -33,9 +33,9 @@
 //! positions. ρ, e, and the viscous velocity differences are as without the option. The
 //! terms are summed after the general force pass only (`passes::transport`): a run with
 //! this fix does not use the fused passes ([`uses_general_passes`]). `ã` is not stored in a
-//! restart: the program sets a run with this fix up afresh from a restored state (forces and
+//! restart: a run with this fix is set up afresh from a restored state (forces and
 //! `ã` recomputed, as LAMMPS does for every restart), so such a continuation is not bit for
-//! bit the uninterrupted run; [`crate::Simulation::discard_resume`] is the engine's side.
+//! bit the uninterrupted run.
 
 use crate::fixes::{Fix, NamedFix};
 

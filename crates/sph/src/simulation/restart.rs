@@ -140,13 +140,18 @@ impl Simulation {
 
     /// The set-up of a continuation: lists from the positions of their last build, in the
     /// stored particle order; stored forces and rates kept.
+    /// A run with `fix meso transport` sets up afresh instead: the transport velocity's last
+    /// acceleration is not stored, so forces and `ã` are evaluated again (as LAMMPS sets up
+    /// every restart).
     pub(super) fn resume_setup(&mut self, r: Resume, hooks: &mut dyn Hooks) -> Result<()> {
+        if crate::fixes::transport::uses_general_passes(&self.fixes) {
+            return self.setup(hooks);
+        }
         self.validate()?;
         if let Some(ff) = self.forcefield.as_mut() {
             ff.detect_rigid_walls(&self.fixes, &self.particles);
         }
-        let general = crate::fixes::transport::uses_general_passes(&self.fixes);
-        self.fused = if self.fused_enabled && !general {
+        self.fused = if self.fused_enabled {
             self.forcefield.as_ref().and_then(super::fused::table)
         } else {
             None

@@ -192,7 +192,8 @@ pub fn after_step(st: &State, sim: &Simulation, hfixes: &[HostFix]) -> Result<()
 }
 
 /// Before a run: the continuation of a restored state holds only with the file's pair
-/// settings and engine fixes, and without `fix meso transport`.
+/// settings and engine fixes (the engine itself sets up afresh a run with `fix meso
+/// transport`).
 pub fn before_run(m: &mut Meniscus) {
     let Some(sim) = m.sim.as_mut() else { return };
     if !sim.will_resume() {
@@ -211,13 +212,7 @@ pub fn before_run(m: &mut Meniscus) {
         .filter(|f| f.engine)
         .map(|f| &f.words)
         .collect();
-    // the transport velocity's acceleration of the last step is not in the file: such a run
-    // sets up afresh from the restored state, as LAMMPS sets up every restart
-    let transport = sim
-        .fixes
-        .iter()
-        .any(|f| matches!(f.fix, sph::Fix::MesoTransport(_)));
-    if m.st.pair_cmds != r.pair || engine_now != engine_then || transport {
+    if m.st.pair_cmds != r.pair || engine_now != engine_then {
         sim.discard_resume();
     }
 }
