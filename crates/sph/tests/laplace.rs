@@ -18,36 +18,6 @@ fn mean_pressure(sim: &Simulation, ph: Phase, sel: impl Fn(usize) -> bool) -> f6
     s / n
 }
 
-/// A periodic box of side `l` on a lattice of spacing `dx` where the particles with
-/// `inside(x)` are phase 2 and the others phase 1 (both `ph`, ρ = ρ₀), interface tension
-/// `alpha`, h = 3dx, `fix meso`, and dt from the viscous, capillary and acoustic limits.
-fn drop_in_box(
-    dim: usize,
-    l: f64,
-    dx: f64,
-    ph: Phase,
-    alpha: f64,
-    inside: impl Fn(DVec3) -> bool,
-) -> Simulation {
-    let mut sim = lattice_box(dim, [l, l, l], dx, 2, [Boundary::Periodic; 3]);
-    for i in 0..sim.particles.n_local() {
-        if inside(sim.particles.x[i]) {
-            sim.particles.kind[i] = 2;
-        }
-    }
-    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
-    multiphase_stack(&mut sim, 3.0 * dx, &[ph, ph], &a, true);
-    set_phase_density(&mut sim, 1, ph.rho0, dx);
-    set_phase_density(&mut sim, 2, ph.rho0, dx);
-    integrate_all(&mut sim);
-    sim.dt = timestep::min_of(&[
-        timestep::viscous(dx, ph.rho0, ph.eta),
-        timestep::capillary(dx, ph.rho0, alpha),
-        timestep::acoustic(dx, ph.c0),
-    ]);
-    sim
-}
-
 /// Laplace: a 2-D circular droplet of radius R in a second phase of equal density and
 /// viscosity has an inner pressure higher by Δp = σ/R, with σ = α (the pair tension).
 /// R/dx = 15 (R = 0.25, dx = 1/60), time-averaged over the second half of t ∈ [0, 0.3].
@@ -69,7 +39,7 @@ fn static_droplet_laplace_2d() {
         gamma: 1.0,
         pb: 0.0,
     };
-    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, |x| (x - c).length() < r0);
+    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, Fix::Meso, |x| (x - c).length() < r0);
     let nsteps = (0.3 / sim.dt).round() as u64;
     let half = nsteps / 2;
     let mut dp_sum = 0.0;
@@ -119,7 +89,7 @@ fn square_relaxes_to_circle_2d() {
         pb: 0.0,
     };
     let alpha = 0.2;
-    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, |x| {
+    let mut sim = drop_in_box(2, 1.0, dx, ph, alpha, Fix::Meso, |x| {
         (x.x - 0.5).abs() < 0.2 && (x.y - 0.5).abs() < 0.2
     });
     let rg = |s: &Simulation| {
@@ -171,7 +141,7 @@ fn static_sphere_laplace_3d() {
         gamma: 1.0,
         pb: 0.0,
     };
-    let mut sim = drop_in_box(3, l, dx, ph, alpha, |x| (x - c).length() < r0);
+    let mut sim = drop_in_box(3, l, dx, ph, alpha, Fix::Meso, |x| (x - c).length() < r0);
     let nsteps = (0.6 / sim.dt).round() as u64;
     let start = nsteps / 2;
     let (mut sum, mut cnt) = (0.0, 0.0);
@@ -219,7 +189,7 @@ fn cube_relaxes_to_sphere_3d() {
         pb: 0.0,
     };
     let alpha = 0.2;
-    let mut sim = drop_in_box(3, l, dx, ph, alpha, |x| {
+    let mut sim = drop_in_box(3, l, dx, ph, alpha, Fix::Meso, |x| {
         let d = x - c;
         d.x.abs() < 0.2 && d.y.abs() < 0.2 && d.z.abs() < 0.2
     });

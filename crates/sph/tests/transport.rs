@@ -197,24 +197,13 @@ fn transport_velocity_static_droplet_laplace_2d() {
         let dx = 1.0 / nx as f64;
         let h = 3.0 * dx;
         let (r0, centre) = (0.25, DVec3::new(0.5, 0.5, 0.0));
-        let mut sim = lattice_box(2, [1.0, 1.0, 1.0], dx, 2, [Boundary::Periodic; 3]);
-        for i in 0..sim.particles.n_local() {
-            if (sim.particles.x[i] - centre).length() < r0 {
-                sim.particles.kind[i] = 2;
-            }
-        }
-        let pb = if transport { 1.0 } else { 0.0 };
         let ph = Phase {
             rho0: 1.0,
             c0: 10.0,
             eta: 0.05,
             gamma: 1.0,
-            pb,
+            pb: if transport { 1.0 } else { 0.0 },
         };
-        let a = vec![vec![0.0; 3], vec![0.0, 0.0, 1.0], vec![0.0, 1.0, 0.0]];
-        multiphase_stack(&mut sim, h, &[ph, ph], &a, true);
-        set_phase_density(&mut sim, 1, 1.0, dx);
-        set_phase_density(&mut sim, 2, 1.0, dx);
         let fix = if transport {
             Fix::MesoTransport(Transport {
                 p_bg: 3000.0,
@@ -223,16 +212,7 @@ fn transport_velocity_static_droplet_laplace_2d() {
         } else {
             Fix::Meso
         };
-        sim.add_fix(NamedFix {
-            id: "i".into(),
-            group: 1,
-            fix,
-        });
-        sim.dt = timestep::min_of(&[
-            timestep::viscous(dx, 1.0, ph.eta),
-            timestep::capillary(dx, 1.0, 1.0),
-            timestep::acoustic(dx, ph.c0),
-        ]);
+        let mut sim = drop_in_box(2, 1.0, dx, ph, 1.0, fix, |x| (x - centre).length() < r0);
         let n = (0.6 / sim.dt).round() as u64;
         let (mut dp, mut rad, mut k) = (0.0, 0.0, 0.0);
         let mut hooks = EachStep(|s: &Simulation| {
@@ -244,7 +224,7 @@ fn transport_velocity_static_droplet_laplace_2d() {
                 let (mut sum, mut m) = (0.0, 0.0);
                 for i in 0..p.n_local() {
                     if sel((p.x[i] - centre).length()) {
-                        sum += 100.0 * (p.rho[i] - pb);
+                        sum += 100.0 * (p.rho[i] - ph.pb);
                         m += 1.0;
                     }
                 }

@@ -165,3 +165,38 @@ impl<F: FnMut(&Simulation)> Hooks for EachStep<F> {
         Ok(Control::Continue)
     }
 }
+
+/// A periodic box of side `l` on a lattice of spacing `dx` where the particles with
+/// `inside(x)` are phase 2 and the others phase 1 (both `ph`, ρ = ρ₀), interface tension
+/// `alpha`, h = 3dx, integrated by `fix` (group all), and dt from the viscous, capillary and acoustic limits.
+pub fn drop_in_box(
+    dim: usize,
+    l: f64,
+    dx: f64,
+    ph: Phase,
+    alpha: f64,
+    fix: Fix,
+    inside: impl Fn(DVec3) -> bool,
+) -> Simulation {
+    let mut sim = lattice_box(dim, [l, l, l], dx, 2, [Boundary::Periodic; 3]);
+    for i in 0..sim.particles.n_local() {
+        if inside(sim.particles.x[i]) {
+            sim.particles.kind[i] = 2;
+        }
+    }
+    let a = vec![vec![0.0; 3], vec![0.0, 0.0, alpha], vec![0.0, alpha, 0.0]];
+    multiphase_stack(&mut sim, 3.0 * dx, &[ph, ph], &a, true);
+    set_phase_density(&mut sim, 1, ph.rho0, dx);
+    set_phase_density(&mut sim, 2, ph.rho0, dx);
+    sim.add_fix(NamedFix {
+        id: "integrate".into(),
+        group: 1,
+        fix,
+    });
+    sim.dt = timestep::min_of(&[
+        timestep::viscous(dx, ph.rho0, ph.eta),
+        timestep::capillary(dx, ph.rho0, alpha),
+        timestep::acoustic(dx, ph.c0),
+    ]);
+    sim
+}
