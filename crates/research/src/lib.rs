@@ -7,6 +7,8 @@
 //! benchmarks of this crate build on them; the engine itself does not.
 
 pub mod cylinder;
+pub mod lamb;
+pub mod oscillation;
 pub mod scriven;
 mod sizing;
 mod square_to_sphere;
