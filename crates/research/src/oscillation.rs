@@ -2,7 +2,8 @@
 //! and the viscous normal mode of [`crate::lamb`].
 //!
 //! A disc of phase 2 (ρ = `ratio`) of radius `r0` in phase 1 (ρ = 1) in a periodic square of
-//! side `l` (dx = l/nx), η in both, p = c²ρ₀(ρ/ρ₀ − p_b), σ = 1, h = hf·dx, the multiphase
+//! side `l` (dx = l/nx), η in both, p = c²(ρ/ρ₀ − p_b) (one stiffness, the sound speed
+//! c/√ρ₀ in each phase), σ = 1, h = hf·dx, the multiphase
 //! stack of [`crate::multiphase_stack_with`]. The droplet starts round with the potential flow
 //! of its second mode, φ = a r² cos 2θ inside and φ = −a R⁴ r⁻² cos 2θ outside (the normal
 //! speed is continuous at R), scaled so that the largest speed is `u`; or, with `eps` > 0, at
@@ -75,10 +76,13 @@ pub struct Measured {
 }
 
 impl Oscillation {
+    /// Phase of reference density ρ₀: the sound speed c/√ρ₀ gives both phases the same
+    /// stiffness B = c²ρ₀ (that of the outer ρ₀ = 1), so that their rest pressures B(1 − p_b)
+    /// are equal at any density ratio.
     fn phase(&self, rho0: f64) -> Phase {
         Phase {
             rho0,
-            c0: self.c0,
+            c0: self.c0 / rho0.sqrt(),
             eta: self.eta,
             gamma: 1.0,
             pb: self.pb,
@@ -155,7 +159,7 @@ impl Oscillation {
         sim.dt = timestep::min_of(&[
             timestep::viscous(dx, rho_min, s.eta),
             timestep::capillary(dx, rho_min, 1.0),
-            timestep::acoustic(dx, s.c0),
+            timestep::acoustic(dx, s.c0 * (1.0 / s.ratio).sqrt().max(1.0)),
         ]);
         sim
     }
