@@ -1,7 +1,8 @@
 //! Spurious currents of a static droplet, free or on a wall, with an energy budget.
 //!
 //! `cargo run --release -p research --example spurious -- [key=value ...]` with `nx=60 t=1 r=0.25
-//! alpha=1 eta=0.05 c=10 gamma=1 pb=0 samples=20 form=corr|ref budget=1 every=10`; `wall=θ`
+//! alpha=1 eta=0.05 c=10 gamma=1 pb=0 samples=20 form=corr|ref|split budget=1 every=10`
+//! (split: the corrected stress with the reference's isotropic part |g|I/d); `wall=θ`
 //! puts a cap of angle θ (the angle as input, the cap's area that of the half-disc r = 0.1875)
 //! on the lecture's wall (`research::wetting`) instead of the free droplet (`r`, `alpha`
 //! then unused; `pb` and `gamma` still apply), and `profile=1` prints, for that wall case's
@@ -36,6 +37,8 @@ struct Setup {
     alpha: f64,
     ph: Phase,
     reference: bool,
+    /// The corrected stress with the reference's isotropic part |g|I/d (`form=split`).
+    split: bool,
     /// The droplet on a wall (`research::wetting`, a cap at θ) instead of the free droplet.
     wall: Option<f64>,
 }
@@ -65,6 +68,15 @@ fn physics(sim: &mut Simulation, s: &Setup, alpha: f64, eta: f64) {
         );
     } else {
         multiphase_stack(sim, 3.0 * dx, &[ph, ph], &a);
+        if s.split {
+            sim.forcefield
+                .as_mut()
+                .unwrap()
+                .set_stress_form(StressForm {
+                    full_isotropic: false,
+                    ..StressForm::CORRECTED
+                });
+        }
     }
 }
 
@@ -176,6 +188,7 @@ fn main() {
             pb: num("pb", 0.0),
         },
         reference: kv.get("form").map(String::as_str) == Some("ref"),
+        split: kv.get("form").map(String::as_str) == Some("split"),
         wall: kv.has("wall").then(|| kv.num("wall", 90.0)),
     };
     let t_end = num("t", 1.0);
@@ -205,7 +218,13 @@ fn main() {
         s.ph.c0,
         s.ph.gamma,
         s.ph.pb,
-        if s.reference { "ref" } else { "corr" },
+        if s.reference {
+            "ref"
+        } else if s.split {
+            "split"
+        } else {
+            "corr"
+        },
         sim.dt
     );
     // "near": within 2h of the interface (free droplet) or within 3h of the wall surface
@@ -293,7 +312,13 @@ fn main() {
         s.nx,
         s.ph.c0,
         s.ph.pb,
-        if s.reference { "ref" } else { "corr" },
+        if s.reference {
+            "ref"
+        } else if s.split {
+            "split"
+        } else {
+            "corr"
+        },
         m(0),
         m(1),
         m(2),
