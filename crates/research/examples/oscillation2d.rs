@@ -2,7 +2,7 @@
 //! (research::oscillation, research::lamb).
 //!
 //! `cargo run --release -p research --example oscillation2d -- [key=value ...]` with
-//! `nx=60 l=1 r=0.2 ratio=1 c=20 eta=0.02 u=0.4 eps=0 periods=3 form=corr|ref hf=3 pb=0
+//! `nx=60 l=1 r=0.2 ratio=1 c=20 eta=0.02 u=0.4 eps=0 [mode=1] periods=3 form=corr|ref hf=3 pb=0
 //! [transport=P stress=1] [trace=1]`: one line with the volume radius, the fitted period and
 //! damping rate against Lamb's inviscid period and the viscous mode's, and the period from
 //! the crossings; `trace=1` first prints t and D(t) at every step.
@@ -22,6 +22,7 @@ fn main() {
         ratio: num("ratio", base.ratio),
         u: num("u", base.u),
         eps: num("eps", base.eps),
+        mode: kv.has("mode"),
         hf: num("hf", base.hf),
         c0: num("c", base.c0),
         eta: num("eta", base.eta),

@@ -43,6 +43,19 @@ struct Setup {
     wall: Option<f64>,
 }
 
+impl Setup {
+    /// The stress form's name on the command line.
+    fn form(&self) -> &'static str {
+        if self.reference {
+            "ref"
+        } else if self.split {
+            "split"
+        } else {
+            "corr"
+        }
+    }
+}
+
 fn domain() -> Domain {
     Domain::new(
         2,
@@ -218,13 +231,7 @@ fn main() {
         s.ph.c0,
         s.ph.gamma,
         s.ph.pb,
-        if s.reference {
-            "ref"
-        } else if s.split {
-            "split"
-        } else {
-            "corr"
-        },
+        s.form(),
         sim.dt
     );
     // "near": within 2h of the interface (free droplet) or within 3h of the wall surface
@@ -312,13 +319,7 @@ fn main() {
         s.nx,
         s.ph.c0,
         s.ph.pb,
-        if s.reference {
-            "ref"
-        } else if s.split {
-            "split"
-        } else {
-            "corr"
-        },
+        s.form(),
         m(0),
         m(1),
         m(2),

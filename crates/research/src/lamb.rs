@@ -56,8 +56,14 @@ pub fn viscous_mode(n: u32, f: &TwoFluids) -> Option<C> {
     None
 }
 
-/// The determinant of the interface conditions at s, scaled by the inviscid one's size.
+/// The determinant of the interface conditions at s.
 fn det(n: u32, f: &TwoFluids, s: C) -> C {
+    det4(matrix(n, f, s))
+}
+
+/// The interface conditions at s: rows u_r, u_θ, shear and normal stress; columns A, B, C̃,
+/// D̃, the vortical amplitudes scaled as C̃ = C e^{q₁R}, D̃ = D e^{−q₂R}.
+fn matrix(n: u32, f: &TwoFluids, s: C) -> [[C; 4]; 4] {
     let nf = n as f64;
     let r = f.r;
     let q1 = (s * f.rho_in / f.mu_in).sqrt();
@@ -125,7 +131,113 @@ fn det(n: u32, f: &TwoFluids, s: C) -> C {
             m[3][c] += u * f.sigma * (nf * nf - 1.0) / (r * r) / s;
         }
     }
-    det4(m)
+    m
+}
+
+/// A normal mode's fields: [`viscous_mode`]'s rate with the amplitudes (A, B, C̃, D̃) of its
+/// null vector, A = 1.
+#[derive(Clone, Copy, Debug)]
+pub struct Mode {
+    pub n: u32,
+    pub fluids: TwoFluids,
+    pub s: C,
+    amp: [C; 4],
+}
+
+impl Mode {
+    /// Mode `n` of `fluids`, or `None` where [`viscous_mode`] finds none.
+    pub fn new(n: u32, fluids: &TwoFluids) -> Option<Mode> {
+        let s = viscous_mode(n, fluids)?;
+        let m = matrix(n, fluids, s);
+        // A = 1; B, C̃, D̃ from the first three conditions (the fourth holds at the root)
+        let mut a = [[C::new(0.0, 0.0); 3]; 3];
+        let mut b = [C::new(0.0, 0.0); 3];
+        for row in 0..3 {
+            for col in 0..3 {
+                a[row][col] = m[row][col + 1];
+            }
+            b[row] = -m[row][0];
+        }
+        let x = solve(a, b, |z| z.norm());
+        Some(Mode {
+            n,
+            fluids: *fluids,
+            s,
+            amp: [C::new(1.0, 0.0), x[0], x[1], x[2]],
+        })
+    }
+
+    /// The complex amplitudes (U, V) of `u_r = U cos nθ` and `u_θ = V sin nθ` at radius `r`.
+    pub fn velocity(&self, r: f64) -> (C, C) {
+        let (nf, big_r, f) = (self.n as f64, self.fluids.r, &self.fluids);
+        let [a, b, c, d] = self.amp;
+        let (fv, f1, g, g1) = if r < big_r {
+            let q = (self.s * f.rho_in / f.mu_in).sqrt();
+            let e = (q * (r - big_r)).exp();
+            (
+                a * r.powf(nf),
+                a * nf * r.powf(nf - 1.0),
+                c * bessel_i(self.n, q * r) * e,
+                c * q * bessel_i_prime(self.n, q * r) * e,
+            )
+        } else {
+            let q = (self.s * f.rho_out / f.mu_out).sqrt();
+            let e = (-q * (r - big_r)).exp();
+            (
+                b * r.powf(-nf),
+                -b * nf * r.powf(-nf - 1.0),
+                d * bessel_k(self.n, q * r) * e,
+                d * q * bessel_k_prime(self.n, q * r) * e,
+            )
+        };
+        (f1 + g * nf / r, -fv * nf / r - g1)
+    }
+
+    /// The interface displacement η (of `r = R + η cos nθ`): u_r(R)/s.
+    pub fn displacement(&self) -> C {
+        let r = self.fluids.r * (1.0 - 1e-12);
+        self.velocity(r).0 / self.s
+    }
+}
+
+/// Gaussian elimination with partial pivoting of an N×N system, real or complex (`mag`: the
+/// pivot's size).
+pub(crate) fn solve<T, const N: usize>(
+    mut a: [[T; N]; N],
+    mut b: [T; N],
+    mag: impl Fn(T) -> f64,
+) -> [T; N]
+where
+    T: Copy
+        + Default
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<Output = T>
+        + std::ops::Div<Output = T>,
+{
+    for k in 0..N {
+        let p = (k..N)
+            .max_by(|&i, &j| mag(a[i][k]).total_cmp(&mag(a[j][k])))
+            .unwrap();
+        a.swap(k, p);
+        b.swap(k, p);
+        let (pivot_row, pivot_b) = (a[k], b[k]);
+        for i in k + 1..N {
+            let f = a[i][k] / pivot_row[k];
+            for (x, &y) in a[i].iter_mut().zip(&pivot_row).skip(k) {
+                *x = *x - f * y;
+            }
+            b[i] = b[i] - f * pivot_b;
+        }
+    }
+    let mut x = [T::default(); N];
+    for k in (0..N).rev() {
+        let mut acc = b[k];
+        for j in k + 1..N {
+            acc = acc - a[k][j] * x[j];
+        }
+        x[k] = acc / a[k][k];
+    }
+    x
 }
 
 fn det4(mut a: [[C; 4]; 4]) -> C {
@@ -250,6 +362,42 @@ mod tests {
         assert!(
             s.re < 0.0 && (s.re / s.im + e).abs() < 0.2 * e,
             "γ ≈ ω₀ − ω at leading order: {s}"
+        );
+    }
+
+    #[test]
+    fn mode_velocity_is_continuous_and_tends_to_the_potential_flow() {
+        let f = TwoFluids {
+            r: 0.2,
+            rho_in: 1.0,
+            mu_in: 0.02,
+            rho_out: 1.0,
+            mu_out: 0.02,
+            sigma: 1.0,
+        };
+        let m = Mode::new(2, &f).unwrap();
+        let (ui, vi) = m.velocity(0.2 * (1.0 - 1e-9));
+        let (uo, vo) = m.velocity(0.2 * (1.0 + 1e-9));
+        assert!((ui - uo).norm() < 1e-6 * ui.norm(), "{ui} {uo}");
+        assert!((vi - vo).norm() < 1e-6 * ui.norm(), "{vi} {vo}");
+        // at low viscosity, away from the layer, the flow is the potential one: u_r = 2Ar
+        // inside (A = 1) and u_r = 2A R⁴ r⁻³ outside
+        let thin = Mode::new(
+            2,
+            &TwoFluids {
+                mu_in: 1e-6,
+                mu_out: 1e-6,
+                ..f
+            },
+        )
+        .unwrap();
+        let (u, v) = thin.velocity(0.1);
+        assert!((u - C::new(0.2, 0.0)).norm() < 1e-6, "{u}");
+        assert!((v - C::new(-0.2, 0.0)).norm() < 1e-6, "{v}");
+        let (u, _) = thin.velocity(0.4);
+        assert!(
+            (u - C::new(2.0 * 0.2f64.powi(4) / 0.4f64.powi(3), 0.0)).norm() < 1e-6,
+            "{u}"
         );
     }
 

@@ -7,12 +7,14 @@
 //! stack of [`crate::multiphase_stack_with`]. The droplet starts round with the potential flow
 //! of its second mode, φ = a r² cos 2θ inside and φ = −a R⁴ r⁻² cos 2θ outside (the normal
 //! speed is continuous at R), scaled so that the largest speed is `u`; or, with `eps` > 0, at
-//! rest with the shape r = R(1 + ε cos 2θ). Its deformation D(t) = Σ m (x² − y²) over the
+//! rest with the shape r = R(1 + ε cos 2θ); or, with `mode`, round with the velocity field of
+//! the viscous normal mode itself (its vorticity layers included), scaled so that the radial
+//! speed at R is `u`. Its deformation D(t) = Σ m (x² − y²) over the
 //! droplet's particles about their centre of mass is fitted, over t ≥ T/2, by a damped sine
-//! `e^{−γt}(a cos ωt + b sin ωt) + c + e t`; the period is 2π/ω. R is the radius of the
+//! `e^{−γt}(a cos ωt + b sin ωt) + c`; the period is 2π/ω. R is the radius of the
 //! droplet's particle volumes (it is compressed by the Laplace pressure).
 
-use crate::lamb::{lamb_omega, viscous_mode, TwoFluids};
+use crate::lamb::{lamb_omega, viscous_mode, Mode, TwoFluids};
 use crate::{multiphase_stack_with, Phase};
 use sph::lattice::{Lattice, LatticeStyle};
 use sph::*;
@@ -28,6 +30,9 @@ pub struct Oscillation {
     pub ratio: f64,
     pub u: f64,
     pub eps: f64,
+    /// Start round with the velocity field of the viscous normal mode (instead of the
+    /// potential flow), so that no other mode is excited.
+    pub mode: bool,
     pub hf: f64,
     pub c0: f64,
     pub eta: f64,
@@ -45,6 +50,7 @@ impl Default for Oscillation {
             ratio: 1.0,
             u: 0.4,
             eps: 0.0,
+            mode: false,
             hf: 3.0,
             c0: 20.0,
             eta: 0.02,
@@ -106,6 +112,15 @@ impl Oscillation {
         let r4 = s.r0.powi(4);
         // φ = a(x² − y²) inside: |∇φ| = 2a r, largest at R
         let a = s.u / (2.0 * s.r0);
+        // the viscous mode, in the phase where the droplet is round (Re(kη) = 0), scaled so
+        // that its radial speed at R is `u`
+        let mode = s.mode.then(|| {
+            let mode = Mode::new(2, &s.fluids(s.r0)).expect("an oscillating mode");
+            let eta = mode.displacement();
+            let k0 = num_complex::Complex64::new(0.0, 1.0) * eta.conj() / eta.norm();
+            let ur = (k0 * mode.velocity(s.r0 * (1.0 - 1e-12)).0).re.abs();
+            (mode, k0 * (s.u / ur))
+        });
         for x in lat.points(DVec3::ZERO, DVec3::new(s.l, s.l, dx), 2, [false; 3]) {
             let d = x - c;
             let r2 = d.length_squared();
@@ -124,6 +139,17 @@ impl Oscillation {
             p.mass = rho * dx * dx;
             p.v = if s.eps > 0.0 {
                 DVec3::ZERO
+            } else if let Some((mode, k)) = &mode {
+                // Re(k U(r)) cos 2θ radially, Re(k V(r)) sin 2θ around
+                let r = r2.sqrt();
+                let th = d.y.atan2(d.x);
+                let (u, v) = mode.velocity(r);
+                let (ur, ut) = ((k * u).re * (2.0 * th).cos(), (k * v).re * (2.0 * th).sin());
+                DVec3::new(
+                    ur * th.cos() - ut * th.sin(),
+                    ur * th.sin() + ut * th.cos(),
+                    0.0,
+                )
             } else if inside {
                 DVec3::new(2.0 * a * d.x, -2.0 * a * d.y, 0.0)
             } else {
@@ -164,6 +190,18 @@ impl Oscillation {
         sim
     }
 
+    /// The two fluids of the theories for a droplet of radius `r`.
+    fn fluids(&self, r: f64) -> TwoFluids {
+        TwoFluids {
+            r,
+            rho_in: self.ratio,
+            mu_in: self.eta,
+            rho_out: 1.0,
+            mu_out: self.eta,
+            sigma: 1.0,
+        }
+    }
+
     /// Lamb's period at the drawn radius, the time unit of the run's length.
     pub fn lamb_period(&self) -> f64 {
         2.0 * PI / lamb_omega(2, self.r0, self.ratio, 1.0, 1.0)
@@ -193,17 +231,7 @@ impl Oscillation {
             .map(|(&a, &b)| (a, b))
             .unzip();
         let (w, gamma, misfit) = fit_damped(&tf, &df, 2.0 * PI / t0);
-        let theory = viscous_mode(
-            2,
-            &TwoFluids {
-                r,
-                rho_in: self.ratio,
-                mu_in: self.eta,
-                rho_out: 1.0,
-                mu_out: self.eta,
-                sigma: 1.0,
-            },
-        );
+        let theory = viscous_mode(2, &self.fluids(r));
         let (viscous, viscous_gamma) =
             theory.map_or((f64::NAN, f64::NAN), |s| (2.0 * PI / s.im, -s.re));
         Measured {
@@ -264,16 +292,17 @@ fn deformation(sim: &Simulation) -> (f64, f64) {
     (d, (area / PI).sqrt())
 }
 
-/// The least-squares fit of `e^{−γt}(a cos ωt + b sin ωt) + c + e t` to `(t, d)`: a search
-/// over ω (±40 % of `omega0`, refined) and γ ≥ 0, each with the linear least squares of
-/// a, b, c, e. Returns (ω, γ, rms residual / rms signal).
+/// The least-squares fit of `e^{−γt}(a cos ωt + b sin ωt) + c` to `(t, d)`: a search over ω
+/// (±40 % of `omega0`, refined) and γ ≥ 0, each with the linear least squares of a, b, c.
+/// Returns (ω, γ, rms residual / rms signal).
 fn fit_damped(t: &[f64], d: &[f64], omega0: f64) -> (f64, f64, f64) {
     let residual = |w: f64, g: f64| -> f64 {
         let mut ata = [[0.0; 4]; 4];
         let mut atb = [0.0; 4];
         for (&ti, &di) in t.iter().zip(d) {
             let e = (-g * ti).exp();
-            let row = [e * (w * ti).cos(), e * (w * ti).sin(), 1.0, ti];
+            // the fourth unknown is held at zero (the identity row below)
+            let row = [e * (w * ti).cos(), e * (w * ti).sin(), 1.0, 0.0];
             for r in 0..4 {
                 atb[r] += row[r] * di;
                 for c in 0..4 {
@@ -281,7 +310,8 @@ fn fit_damped(t: &[f64], d: &[f64], omega0: f64) -> (f64, f64, f64) {
                 }
             }
         }
-        let x = solve4(ata, atb);
+        ata[3][3] = 1.0;
+        let x = crate::lamb::solve(ata, atb, f64::abs);
         t.iter()
             .zip(d)
             .map(|(&ti, &di)| {
@@ -314,28 +344,4 @@ fn fit_damped(t: &[f64], d: &[f64], omega0: f64) -> (f64, f64, f64) {
     }
     let rms_d = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
     (best_w, best_g, (best / d.len() as f64).sqrt() / rms_d)
-}
-
-/// Gaussian elimination with partial pivoting of a 4×4 system.
-fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> [f64; 4] {
-    for k in 0..4 {
-        let p = (k..4)
-            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
-            .unwrap();
-        a.swap(k, p);
-        b.swap(k, p);
-        let (pivot_row, pivot_b) = (a[k], b[k]);
-        for i in k + 1..4 {
-            let f = a[i][k] / pivot_row[k];
-            for (x, &y) in a[i].iter_mut().zip(&pivot_row).skip(k) {
-                *x -= f * y;
-            }
-            b[i] -= f * pivot_b;
-        }
-    }
-    let mut x = [0.0; 4];
-    for k in (0..4).rev() {
-        x[k] = (b[k] - (k + 1..4).map(|j| a[k][j] * x[j]).sum::<f64>()) / a[k][k];
-    }
-    x
 }
