@@ -4,12 +4,13 @@
 //!
 //! R/dx = 12, ρ 1:1, η = 0.02 (the vorticity layer √(2ν/ω) ≈ 0.045 is about h, so SPH
 //! resolves it; at η = 10⁻³ it is thinner than a particle spacing and the period cannot
-//! converge to either theory), c = 20, p_b = 0.75, the corrected stress, 2.5 Lamb periods.
-//! Measured: period +1.9 % of the viscous mode's (Lamb's inviscid one is 13 % shorter), damping
-//! rate 1.3× the mode's (docs/validation.md). Tolerances: the period within 4 % (the fit's
-//! window moves it by about 1 %, and the study's errors at R/dx = 8–24 are within 3 %); the
+//! converge to either theory), c = 20, p_b = 0.75, the corrected stress, started round with
+//! the mode's own velocity field, 2 Lamb periods. Measured: the period from the crossings
+//! −0.47 % of the viscous mode's (Lamb's inviscid one is 12 % shorter), the damping rate 1.18×
+//! the mode's (docs/validation.md). Tolerances: the period within 2 % (the crossings' estimate
+//! is within 1 % at R/dx 12–24; the fit's moves by a few per cent, so it is not tested); the
 //! damping rate between 1× and 2× (SPH adds dissipation at the interface; the inviscid
-//! answer, γ = 0, and a droplet that stops in one period both fail).
+//! answer, γ = 0, and a droplet that stops within a period both fail).
 
 use research::oscillation::Oscillation;
 
@@ -17,13 +18,15 @@ use research::oscillation::Oscillation;
 fn mode_two_period_follows_the_viscous_theory() {
     let case = Oscillation {
         pb: 0.75,
+        mode: true,
         ..Oscillation::default()
     };
-    let m = case.run(2.5);
-    let err = m.period / m.viscous - 1.0;
+    let m = case.run(2.0);
+    let err = m.period_crossings / m.viscous - 1.0;
     let ratio = m.gamma / m.viscous_gamma;
     println!(
-        "period {:.5} against the viscous mode's {:.5} ({:+.2} %), Lamb {:.5}; γ {:.3} against {:.3} (×{ratio:.2}); misfit {:.3}",
+        "period {:.5} (fit {:.5}) against the viscous mode's {:.5} ({:+.2} %), Lamb {:.5}; γ {:.3} against {:.3} (×{ratio:.2}); misfit {:.3}",
+        m.period_crossings,
         m.period,
         m.viscous,
         100.0 * err,
@@ -32,18 +35,7 @@ fn mode_two_period_follows_the_viscous_theory() {
         m.viscous_gamma,
         m.misfit
     );
-    assert!(
-        err.abs() < 0.04,
-        "period {:+.2} % off the viscous mode",
-        100.0 * err
-    );
-    assert!(
-        (1.0..2.0).contains(&ratio),
-        "damping ×{ratio:.2} of the viscous mode's"
-    );
-    assert!(
-        m.misfit < 0.15,
-        "a damped sine does not describe D(t): misfit {}",
-        m.misfit
-    );
+    assert!(err.abs() < 0.02, "period {:+.2} % off the viscous mode", 100.0 * err);
+    assert!((1.0..2.0).contains(&ratio), "damping ×{ratio:.2} of the viscous mode's");
+    assert!(m.misfit < 0.1, "a damped sine does not describe D(t): misfit {}", m.misfit);
 }
