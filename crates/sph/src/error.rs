@@ -220,6 +220,21 @@ pub enum SphError {
     /// A callback of the host (script-defined values, output) failed.
     #[error("{0}")]
     Host(String),
+    /// Another process failed at the same point; it reports the cause.
+    #[error("stopped: another process failed at step {step}")]
+    OtherProcess {
+        /// Step of the failure.
+        step: u64,
+    },
+    /// A feature that runs on one process only, asked of several.
+    #[error("{what} is not distributed yet: run it on one process (mpirun -np 1)")]
+    NotDistributed {
+        /// The feature.
+        what: &'static str,
+    },
+    /// The decomposition cannot hold the set-up (sub-domains thinner than the ghost range).
+    #[error("domain decomposition: {0}")]
+    Decomposition(String),
 }
 
 /// Result with [`SphError`].

@@ -2,9 +2,12 @@
 //!
 //! A [`Halo`] creates ghost copies of the particles within the interaction range of the
 //! sub-domain's faces and keeps them up to date. The passes never learn whether a neighbour
-//! is local, a periodic image or (later) a particle of another MPI rank.
+//! is local, a periodic image or a particle of another process. A halo that spans processes
+//! also owns their [`Comm`] and moves particles between them ([`Halo::migrate`]).
 
+use crate::comm::{Comm, Serial};
 use crate::domain::Domain;
+use crate::error::Result;
 use crate::particles::{Field, Particles};
 use glam::DVec3;
 use rayon::prelude::*;
@@ -12,9 +15,27 @@ use rayon::prelude::*;
 /// Creates and refreshes ghost particles.
 pub trait Halo: Send + Sync {
     /// Drops the old ghosts and creates new ones covering `range` beyond every face.
-    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64);
+    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64) -> Result<()>;
     /// Copies `field` from owners to ghosts (positions are shifted).
     fn forward(&self, p: &mut Particles, field: Field);
+    /// Copies `width` values per particle from owners to ghosts: `values` holds
+    /// `width * n_total` numbers, particle after particle.
+    fn forward_values(&self, n_local: usize, width: usize, values: &mut [f64]);
+    /// The owned source of each ghost, where every ghost's owner is in this process (the
+    /// passes that copy per-particle scratch to ghosts use it); `None` otherwise.
+    fn local_sources(&self) -> Option<&[u32]>;
+    /// Ghosts made by the last rebuild.
+    fn n_ghosts(&self) -> usize;
+    /// The processes the particles are spread over.
+    fn comm(&self) -> &dyn Comm {
+        &Serial
+    }
+    /// Hands the owned particles that left this process's part of `domain` to their new
+    /// owners, and takes theirs (ghosts must have been dropped). Called at each rebuild,
+    /// after wrapping and shrink-wrapping, before the sort by cell.
+    fn migrate(&mut self, _domain: &Domain, _p: &mut Particles) -> Result<()> {
+        Ok(())
+    }
 }
 
 /// Periodic images in a single process.
@@ -39,7 +60,7 @@ impl PeriodicHalo {
 }
 
 impl Halo for PeriodicHalo {
-    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64) {
+    fn rebuild(&mut self, domain: &Domain, p: &mut Particles, range: f64) -> Result<()> {
         p.clear_ghosts();
         self.src.clear();
         self.shift.clear();
@@ -91,9 +112,25 @@ impl Halo for PeriodicHalo {
                 }
             }
         }
+        Ok(())
     }
 
     fn forward(&self, p: &mut Particles, field: Field) {
         p.copy_to_ghosts(field, &self.src, &self.shift);
+    }
+
+    fn forward_values(&self, n_local: usize, width: usize, values: &mut [f64]) {
+        for (k, &s) in self.src.iter().enumerate() {
+            let (s, g) = (s as usize * width, (n_local + k) * width);
+            values.copy_within(s..s + width, g);
+        }
+    }
+
+    fn local_sources(&self) -> Option<&[u32]> {
+        Some(&self.src)
+    }
+
+    fn n_ghosts(&self) -> usize {
+        self.src.len()
     }
 }

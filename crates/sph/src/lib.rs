@@ -10,12 +10,13 @@
 //! [`Simulation`], gives it particles, a [`ForceField`] and fixes, and drives it with
 //! [`Simulation::run`], observing it through [`Hooks`].
 
+pub mod comm;
 pub mod compression;
 pub mod domain;
 pub mod error;
 pub mod fixes;
 pub mod groups;
-mod halo;
+pub mod halo;
 mod interactions;
 pub mod kernel;
 pub mod lattice;

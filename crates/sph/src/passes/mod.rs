@@ -11,5 +11,6 @@
 
 pub mod fused;
 pub mod general;
+pub mod ghost_stress;
 pub mod surface_stress;
 pub mod transport;

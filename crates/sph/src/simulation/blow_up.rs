@@ -40,13 +40,20 @@ impl Simulation {
     /// (a runaway velocity), naming the first such particle. `scanned`: the result of the
     /// scan when the integration already ran it ([`Simulation::final_integrate`]).
     pub(super) fn check_blow_up(&self, scanned: Option<bool>) -> Result<()> {
+        let r = self.check_blow_up_here(scanned);
+        self.agree(r)
+    }
+
+    /// [`Simulation::check_blow_up`] of this process's particles (the scan's verdict is
+    /// shared, so that only a process with a bad particle searches for it).
+    fn check_blow_up_here(&self, scanned: Option<bool>) -> Result<()> {
         let p = &self.particles;
         let n = p.n_local();
         let (lo, hi, dim) = (self.domain.lo, self.domain.hi, self.domain.dim);
         let far = 2.0 * self.domain.length();
         // A branch-free scan says whether any particle is bad; the search that names the
         // first one runs only then.
-        let any_bad = scanned.unwrap_or_else(|| {
+        let local_bad = scanned.unwrap_or_else(|| {
             let ok = self.blow_up_test();
             const CHUNK: usize = 2048;
             p.x[..n]
@@ -62,7 +69,7 @@ impl Simulation {
                     !all
                 })
         });
-        if !any_bad {
+        if !self.halo.comm().any(local_bad) || !local_bad {
             return Ok(());
         }
         let bad = (0..n).into_par_iter().find_first(|&i| {

@@ -98,6 +98,8 @@ impl Simulation {
             Ok(())
         })();
         self.fixes = fixes;
-        res
+        self.agree(res)?;
+        self.sum_fix_outputs();
+        Ok(())
     }
 }

@@ -204,7 +204,8 @@ impl Simulation {
             Ok(())
         })();
         self.fixes = fixes;
-        res
+        self.sum_fix_outputs();
+        self.agree(res)
     }
 
     /// The total force on the owned particles of group `g` (and `region`), in index order.

@@ -2,9 +2,8 @@
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
 use super::{Simulation, ZeroRates};
-use crate::halo::Halo;
 use crate::particles::Field;
-use crate::passes::{fused, general, surface_stress, transport};
+use crate::passes::{fused, general, ghost_stress, surface_stress, transport};
 use glam::DVec3;
 use std::time::Instant;
 
@@ -77,9 +76,12 @@ impl Simulation {
                     &self.nlist,
                     &mut self.fscratch,
                     &mut self.wall,
-                    self.halo.sources(),
+                    self.halo.local_sources().unwrap_or(&[]),
                     colour_due && per_interface,
                 );
+                if marked && self.halo.local_sources().is_none() {
+                    ghost_stress::fused(&*self.halo, &mut self.fscratch);
+                }
                 if colour_due && per_interface {
                     self.halo.forward(&mut self.particles, Field::Colour);
                 }
@@ -140,8 +142,11 @@ impl Simulation {
             &self.nlist,
             &mut self.scratch.stress,
             &mut self.wall,
-            self.halo.sources(),
+            self.halo.local_sources().unwrap_or(&[]),
         );
+        if ff.has_surface() && self.halo.local_sources().is_none() {
+            ghost_stress::forward(&*self.halo, n, &mut self.scratch.stress);
+        }
         let t3 = Instant::now();
         let virial = general::force_pass(
             ff,
@@ -154,7 +159,8 @@ impl Simulation {
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
         if crate::fixes::transport::uses_general_passes(&self.fixes) {
             let t = &mut self.transport;
-            let sources = self.halo.sources();
+            // refused over several processes (check_distributable)
+            let sources = self.halo.local_sources().unwrap_or(&[]);
             transport::update(ff, &self.fixes, &self.particles, &self.nlist, sources, t);
             transport::add_stress(ff, &mut self.particles, &self.nlist, t, self.dt);
         }

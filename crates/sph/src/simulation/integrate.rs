@@ -183,6 +183,8 @@ impl Simulation {
                     }
                     dt = dt.min(dt_i);
                 }
+                // the smallest over all processes
+                let mut dt = self.halo.comm().min1(dt);
                 if let Some(lo) = *dtmin {
                     dt = dt.max(lo);
                 }

@@ -15,6 +15,7 @@ mod force_fixes;
 mod forces;
 mod integrate;
 mod neighbours;
+mod parallel;
 mod phase_change;
 mod phase_front;
 mod restart;
@@ -31,9 +32,8 @@ use crate::interactions::ForceField;
 use crate::neighbors::NeighborList;
 use crate::particles::{Field, ParticleInit, Particles};
 use crate::passes::fused::{self, FusedPair, FusedScratch};
-use crate::passes::general::Scratch;
-use crate::passes::surface_stress::{self, WallScratch};
 use crate::passes::transport::TransportScratch;
+use crate::passes::{general::Scratch, surface_stress::WallScratch};
 use glam::DVec3;
 use std::time::Instant;
 
@@ -209,7 +209,7 @@ pub struct Simulation {
     pub timings: Timings,
     /// Neighbour-list rebuilds since creation.
     pub rebuilds: u64,
-    halo: PeriodicHalo,
+    halo: Box<dyn Halo>,
     nlist: NeighborList,
     scratch: Scratch,
     /// The rigid-wall state of the corrected surface stress.
@@ -313,7 +313,7 @@ impl Simulation {
             fused_enabled: true,
             timings: Timings::default(),
             rebuilds: 0,
-            halo: PeriodicHalo::new(),
+            halo: Box::new(PeriodicHalo::new()),
             nlist: NeighborList::default(),
             scratch: Scratch::default(),
             wall: WallScratch::default(),
@@ -507,7 +507,7 @@ impl Simulation {
                 return self.resume_setup(*r, hooks);
             }
         }
-        self.validate()?;
+        self.validate_everywhere()?;
         if let Some(ff) = self.forcefield.as_mut() {
             // wetting: the rigid wall types (interactions::walls)
             ff.detect_rigid_walls(&self.fixes, &self.particles);
@@ -535,9 +535,9 @@ impl Simulation {
         self.setup_phase_change()?;
         self.refresh_neighbors(None)?;
         self.halo.forward(&mut self.particles, Field::MassCv);
-        if let Some(ff) = self.forcefield.as_ref() {
+        if self.forcefield.is_some() {
             // wetting: the rigid walls' geometry, once per run (walls do not move)
-            surface_stress::set_up_wall_geometry(ff, &self.domain, &mut self.particles);
+            self.set_up_wall_geometry();
             self.halo.forward(&mut self.particles, Field::Wall);
         }
         self.virial_due = hooks.virial_due(self.step);

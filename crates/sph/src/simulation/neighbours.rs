@@ -4,7 +4,6 @@
 use super::Simulation;
 use crate::domain::Boundary;
 use crate::error::{Result, SphError};
-use crate::halo::Halo;
 use crate::neighbors::CellGrid;
 use crate::particles::Field;
 use std::time::Instant;
@@ -33,11 +32,11 @@ impl Simulation {
         let skin = self.skin();
         let range = (rc + skin).max(1e-300);
         if self.domain.boundary.contains(&Boundary::Shrink) {
-            self.domain.shrink_wrap(&self.particles);
+            self.shrink_wrap();
         }
-        if let Some(i) = self.domain.first_outside(&self.particles) {
+        let outside = self.domain.first_outside(&self.particles).map(|i| {
             let p = &self.particles;
-            return Err(SphError::BlowUp {
+            SphError::BlowUp {
                 step: self.step,
                 id: p.id[i],
                 kind: p.kind[i],
@@ -45,8 +44,11 @@ impl Simulation {
                     "left the box through a fixed boundary at ({:.6e}, {:.6e}, {:.6e})",
                     p.x[i].x, p.x[i].y, p.x[i].z
                 ),
-            });
-        }
+            }
+        });
+        self.agree(outside.map_or(Ok(()), Err))?;
+        let moved = self.halo.migrate(&self.domain, &mut self.particles);
+        self.agree(moved)?;
         let sort = rc > 0.0
             && self.neighbor.sort_every > 0
             && self
@@ -61,12 +63,13 @@ impl Simulation {
             if items.iter().enumerate().any(|(k, &i)| k != i as usize) {
                 let perm: Vec<usize> = items.iter().map(|&i| i as usize).collect();
                 // room for the ghosts of the last build and an eighth more
-                let g = self.halo.sources().len();
+                let g = self.halo.n_ghosts();
                 self.particles.permute(&perm, g + g / 8 + 64);
             }
         }
         if rc > 0.0 {
-            self.halo.rebuild(&self.domain, &mut self.particles, range);
+            let built = self.halo.rebuild(&self.domain, &mut self.particles, range);
+            self.agree(built)?;
             self.nlist.rebuild(&self.domain, &self.particles, rc, skin);
         } else {
             self.nlist.rebuild(&self.domain, &self.particles, 0.0, 0.0);
@@ -82,13 +85,16 @@ impl Simulation {
         // Shrink-wrapped faces are moved at rebuilds only, as in LAMMPS; between rebuilds the
         // cell grid still covers particles that moved past them.
         self.built_ago += 1;
+        // stale on one process: every process rebuilds
+        let stale =
+            || self.stale_anywhere(stale.unwrap_or_else(|| self.nlist.stale(&self.particles)));
         let due = match self.neighbor.schedule {
             _ if !self.ready => true,
-            None => stale.unwrap_or_else(|| self.nlist.stale(&self.particles)),
+            None => stale(),
             Some(s) => {
                 self.built_ago >= s.delay
                     && self.built_ago.is_multiple_of(s.every.max(1))
-                    && (!s.check || stale.unwrap_or_else(|| self.nlist.stale(&self.particles)))
+                    && (!s.check || stale())
             }
         };
         if due {

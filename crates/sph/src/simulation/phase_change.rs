@@ -10,7 +10,6 @@ use crate::fixes::phase_change::{
     Chance, Draws, Model, NoDonor, PhaseChange, Split, Stream, Weights,
 };
 use crate::fixes::Fix;
-use crate::halo::Halo;
 use crate::kernel::{Kernel, KernelFn};
 use crate::particles::{Field, ParticleInit, Particles};
 use glam::DVec3;
@@ -111,7 +110,8 @@ impl Simulation {
         if j < n {
             j
         } else {
-            self.halo.sources()[j - n] as usize
+            // refused over several processes (check_distributable)
+            self.halo.local_sources().unwrap_or(&[])[j - n] as usize
         }
     }
 

@@ -11,7 +11,6 @@ use super::{Simulation, ZeroRates};
 use crate::domain::Domain;
 use crate::error::Result;
 use crate::groups::Groups;
-use crate::halo::Halo;
 use crate::particles::{Field, Particles};
 use crate::simulation::{Hooks, NeighborSettings};
 use glam::DVec3;
@@ -164,7 +163,8 @@ impl Simulation {
         let skin = self.skin();
         if rc > 0.0 {
             let range = (rc + skin).max(1e-300);
-            self.halo.rebuild(&self.domain, &mut self.particles, range);
+            self.halo
+                .rebuild(&self.domain, &mut self.particles, range)?;
             self.nlist.rebuild(&self.domain, &self.particles, rc, skin);
         } else {
             self.nlist.rebuild(&self.domain, &self.particles, 0.0, 0.0);
