@@ -36,6 +36,10 @@ pub trait Halo: Send + Sync {
     fn migrate(&mut self, _domain: &Domain, _p: &mut Particles) -> Result<()> {
         Ok(())
     }
+    /// Bytes and messages this process sent to others so far (0 in one process).
+    fn traffic(&self) -> (u64, u64) {
+        (0, 0)
+    }
 }
 
 /// Periodic images in a single process.

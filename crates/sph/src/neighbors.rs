@@ -458,7 +458,7 @@ mod tests {
             }
             let rc = 0.16;
             let mut halo = PeriodicHalo::new();
-            halo.rebuild(&domain, &mut p, rc);
+            halo.rebuild(&domain, &mut p, rc).unwrap();
             let nl = NeighborList::build(&domain, &p, rc, 0.0);
             for i in 0..p.n_local() {
                 let mut got: Vec<(u64, i64)> = nl

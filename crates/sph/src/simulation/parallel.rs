@@ -24,6 +24,11 @@ impl Simulation {
         self.halo.comm()
     }
 
+    /// Bytes and messages of ghost data this process sent to others so far.
+    pub fn halo_traffic(&self) -> (u64, u64) {
+        self.halo.traffic()
+    }
+
     /// Whether the run is spread over several processes.
     pub fn distributed(&self) -> bool {
         self.halo.comm().size() > 1
