@@ -54,6 +54,8 @@ fn real_main() -> i32 {
         print!("{}", commands::markdown());
         return 0;
     }
+    // under mpirun: one process of several (kept until the end: dropping it ends MPI)
+    let _mpi = host::parallel::init();
     let mut threads = rayon::ThreadPoolBuilder::new();
     if let Some(n) = cli.threads {
         if n == 0 {
@@ -89,8 +91,13 @@ fn run_script(cli: Cli) -> i32 {
         },
     };
     let mut interp = Interpreter::new(Output::new(screen));
+    let first = host::parallel::rank() == 0;
+    if !first {
+        // the first process alone writes the screen, the log and print files
+        interp.output().mute();
+    }
     let log = cli.log.clone().unwrap_or_else(|| "log.lammps".to_string());
-    if log != "none" {
+    if log != "none" && first {
         if let Err(e) = interp.output().open_log(std::path::Path::new(&log), false) {
             eprintln!("error: cannot open log file '{log}': {e}");
             return 1;
@@ -122,8 +129,8 @@ fn run_script(cli: Cli) -> i32 {
             return 1;
         }
     }
-    let tty = std::io::stderr().is_terminal();
-    let mut host = host::Meniscus::new(tty, !tty);
+    let tty = std::io::stderr().is_terminal() && first;
+    let mut host = host::Meniscus::new(tty, !tty && first);
     interp.set_safe(cli.safe);
     host.st.safe = cli.safe;
     host.st.reference = cli.reference;
@@ -143,9 +150,12 @@ fn run_script(cli: Cli) -> i32 {
         Ok(Exit::EndOfInput) => 0,
         Ok(Exit::Quit(n)) => n,
         Err(e) => {
-            interp.output().log(&e.to_string());
-            interp.output().flush();
-            eprintln!("{e}");
+            // over several processes: printed once, with the failing process's cause
+            if let Some(e) = host::parallel::settle_error(e) {
+                interp.output().log(&e.to_string());
+                interp.output().flush();
+                eprintln!("{e}");
+            }
             return 1;
         }
     };

@@ -9,8 +9,10 @@ pub mod decomp;
 pub mod exchange;
 #[cfg(feature = "mpi")]
 pub mod mpi_transport;
-mod row;
+pub mod row;
 
 pub use brick::{BrickHalo, Traffic};
 pub use decomp::Grid;
 pub use exchange::{Exchange, Loopback};
+#[cfg(feature = "mpi")]
+pub use mpi;

@@ -14,6 +14,9 @@ use sph::comm::Comm;
 /// the handle between threads sound.
 pub struct Mpi {
     world: SimpleCommunicator,
+    /// A communicator of its own for the end of a failed run ([`Mpi::all_failed`]), so
+    /// that its barrier cannot meet a collective of the run.
+    errors: Option<SimpleCommunicator>,
     rank: usize,
     size: usize,
 }
@@ -30,13 +33,23 @@ impl Mpi {
         let (universe, _) = mpi::initialize_with_threading(Threading::Funneled)?;
         let world = universe.world();
         let (rank, size) = (world.rank() as usize, world.size() as usize);
-        Some((universe, Mpi { world, rank, size }))
+        let errors = Some(world.duplicate());
+        Some((
+            universe,
+            Mpi {
+                world,
+                errors,
+                rank,
+                size,
+            },
+        ))
     }
 
     /// Another handle on the same communicator.
     pub fn duplicate(&self) -> Mpi {
         Mpi {
             world: self.world.duplicate(),
+            errors: None,
             rank: self.rank,
             size: self.size,
         }
@@ -45,6 +58,27 @@ impl Mpi {
     /// Waits for every process.
     pub fn barrier(&self) {
         self.world.barrier();
+    }
+
+    /// Whether every process reaches this call within `wait` (they all failed at the same
+    /// point). Where one does not, this process calls `alone` and stops every process.
+    pub fn all_failed(&self, wait: std::time::Duration, alone: impl FnOnce()) -> bool {
+        let Some(c) = &self.errors else {
+            return false;
+        };
+        let t0 = std::time::Instant::now();
+        let mut req = c.immediate_barrier();
+        loop {
+            match req.test() {
+                Ok(_) => return true,
+                Err(r) => req = r,
+            }
+            if t0.elapsed() > wait {
+                alone();
+                self.abort(1);
+            }
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
     }
 
     /// Stops every process (after an error that not all of them saw).

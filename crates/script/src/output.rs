@@ -15,6 +15,9 @@ pub struct Output {
     pub echo_screen: bool,
     /// Echo each input line to the log (`echo log`/`echo both`, the default).
     pub echo_log: bool,
+    /// Writes nothing, log and `print ... file` included (the processes other than the
+    /// first of a parallel run).
+    muted: bool,
 }
 
 impl std::fmt::Debug for Output {
@@ -41,7 +44,20 @@ impl Output {
             log: None,
             echo_screen: false,
             echo_log: true,
+            muted: false,
         }
+    }
+
+    /// From now on nothing is written: no screen, no log, no `print` files.
+    pub fn mute(&mut self) {
+        self.close_log();
+        self.screen = Box::new(io::sink());
+        self.muted = true;
+    }
+
+    /// Whether [`Output::mute`] was called.
+    pub fn is_muted(&self) -> bool {
+        self.muted
     }
 
     /// A line to both screen and log (LAMMPS `logmesg`).
@@ -80,6 +96,9 @@ impl Output {
     /// Close the current log and open `path` (truncated, or appended to with `append`).
     pub fn open_log(&mut self, path: &Path, append: bool) -> io::Result<()> {
         self.close_log();
+        if self.muted {
+            return Ok(());
+        }
         let f = OpenOptions::new()
             .create(true)
             .write(true)

@@ -34,8 +34,11 @@ pub fn execute(m: &mut Meniscus, cmd: &Command) -> Result<()> {
             &sim.type_mass,
             sim.step,
         );
-        std::fs::write(&path, text)
-            .map_err(|e| cmd.error_at(0, format!("write_data: cannot write '{path}': {e}")))?;
+        // one process writes (between runs every process holds the whole system)
+        if super::parallel::rank() == 0 {
+            std::fs::write(&path, text)
+                .map_err(|e| cmd.error_at(0, format!("write_data: cannot write '{path}': {e}")))?;
+        }
         return Ok(());
     }
     if cmd.words.len() > 2 {

@@ -22,6 +22,7 @@ pub mod fixes;
 pub mod guard;
 pub mod names;
 pub mod pair;
+pub mod parallel;
 pub mod restart;
 pub mod run;
 pub mod setup;
@@ -168,6 +169,8 @@ pub struct State {
     pub reference: bool,
     /// `neigh_modify every N delay D check yes|no` (used under `reference`).
     pub neigh: sph::Schedule,
+    /// `processors`: the processes asked for along x, y, z (0 = `*`).
+    pub processors: [usize; 3],
 }
 
 impl State {
@@ -208,6 +211,7 @@ impl State {
                 delay: 0,
                 check: true,
             },
+            processors: [0; 3],
         }
     }
 
@@ -301,6 +305,9 @@ impl Meniscus {
             "dump" | "dump_modify" | "undump" => dump::execute(self, cmd),
             "run" => run::execute(self, interp, cmd),
             "read_data" | "write_data" => data::execute(self, cmd),
+            "restart" | "write_restart" | "read_restart" if parallel::size() > 1 => {
+                Err(ScriptError::at(cmd.loc(), format!("{}: restart files are not written or read over several processes yet (run on one)", cmd.name())))
+            }
             "restart" | "write_restart" | "read_restart" => restart::execute(self, interp, cmd),
             name => match commands::find(name) {
                 Some(e) if e.support == Support::No => Err(ScriptError::at(

@@ -324,7 +324,14 @@ fn run_chunk(
     sim.neighbor.skin = st.skin;
     sim.neighbor.schedule = st.reference.then_some(st.neigh);
     sim.reference_ghosts = st.reference;
-    let r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
+    let mut r = super::parallel::distribute(sim, st.processors, cmd);
+    if r.is_ok() {
+        r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
+    }
+    if r.is_ok() {
+        // the whole system on every process again, for the commands after the run
+        super::parallel::collect(sim);
+    }
     // fixes and dumps defined meanwhile (none can be) stay; ours go back
     dumps.append(&mut st.dumps);
     hfixes.append(&mut st.hfixes);
@@ -371,8 +378,16 @@ fn chunk_loop(
         ));
         tension_warnings(sim, interp);
     }
-    thermo_line(st, sim, interp, true)?;
-    output(st, sim, dumps, hfixes, interp, true)?;
+    // over several processes: the whole system, gathered, and output by process 0
+    let local = super::parallel::swap_in_whole(sim);
+    let r = if super::parallel::rank() == 0 {
+        thermo_line(st, sim, interp, true)
+            .and_then(|_| output(st, sim, dumps, hfixes, interp, true))
+    } else {
+        Ok(())
+    };
+    super::parallel::restore(sim, local);
+    r?;
     let rebuilds0 = sim.rebuilds;
     let timings0 = sim.timings;
     let mut progress = Progress::new(st, n, natoms);
@@ -400,13 +415,31 @@ fn chunk_loop(
             }
         }
         let t_out = Instant::now();
-        output(st, sim, dumps, hfixes, interp, false)?;
-        if (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n {
-            if let Some(b) = &progress.bar {
-                b.suspend(|| thermo_line(st, sim, interp, false))?;
-            } else {
-                thermo_line(st, sim, interp, false)?;
-            }
+        let thermo_due = (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n;
+        // the output fixes may act on any step
+        let gather =
+            thermo_due || !hfixes.is_empty() || dumps.iter().any(|d| dump::due(d, sim.step, false));
+        let local = if gather {
+            super::parallel::swap_in_whole(sim)
+        } else {
+            None
+        };
+        let r = if super::parallel::rank() == 0 {
+            output(st, sim, dumps, hfixes, interp, false).and_then(|_| {
+                if !thermo_due {
+                    return Ok(());
+                }
+                match &progress.bar {
+                    Some(b) => b.suspend(|| thermo_line(st, sim, interp, false)),
+                    None => thermo_line(st, sim, interp, false),
+                }
+            })
+        } else {
+            Ok(())
+        };
+        super::parallel::restore(sim, local);
+        r?;
+        if thermo_due {
             last_thermo = sim.step;
         }
         out_time += t_out.elapsed().as_secs_f64();
@@ -415,10 +448,11 @@ fn chunk_loop(
     let _ = last_thermo;
     progress.finish();
     let loop_time = start.elapsed().as_secs_f64();
-    let natoms = sim.particles.n_local();
+    let natoms = super::parallel::count(sim);
     interp.output().message(&format!(
-        "Loop time of {} on 1 procs ({} threads) for {n} steps with {natoms} atoms ({} passes)",
+        "Loop time of {} on {} procs ({} threads) for {n} steps with {natoms} atoms ({} passes)",
         meniscus_io::fmt_g(loop_time),
+        super::parallel::size(),
         rayon::current_num_threads(),
         sim.path()
     ));
@@ -535,7 +569,9 @@ fn fail(
     e: SphError,
 ) -> ScriptError {
     let mut msg = format!("run: {e}");
-    if matches!(e, SphError::BlowUp { .. }) {
+    if sim.distributed() && matches!(e, SphError::BlowUp { .. }) {
+        msg.push_str("\nthe last good state is not written over several processes");
+    } else if matches!(e, SphError::BlowUp { .. }) {
         let dir = interp
             .output()
             .log_path()

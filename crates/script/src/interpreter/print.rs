@@ -39,7 +39,7 @@ impl Interpreter {
         if screen {
             self.out.message(&text);
         }
-        if let Some((path, append)) = file {
+        if let Some((path, append)) = file.filter(|_| !self.out.is_muted()) {
             use std::io::Write;
             let r = std::fs::OpenOptions::new()
                 .create(true)

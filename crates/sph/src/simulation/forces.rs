@@ -1,6 +1,7 @@
 //! The pair passes of a step: the fused passes when the force field allows them
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
+use super::parallel::summed;
 use super::{Simulation, ZeroRates};
 use crate::particles::Field;
 use crate::passes::{fused, general, ghost_stress, surface_stress, transport};
@@ -100,7 +101,7 @@ impl Simulation {
             surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
             if self.virial_due {
                 let w = fused::virial(table, nt1, &self.particles, &self.nlist, &self.fscratch);
-                self.virial = Some((self.step, w));
+                self.virial = summed(self.halo.comm(), Some((self.step, w)));
             }
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
@@ -156,6 +157,9 @@ impl Simulation {
             self.virial_due,
         );
         self.virial = virial.map(|w| (self.step, w));
+        if self.virial_due {
+            self.virial = summed(self.halo.comm(), self.virial);
+        }
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
         if crate::fixes::transport::uses_general_passes(&self.fixes) {
             let t = &mut self.transport;

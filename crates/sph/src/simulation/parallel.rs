@@ -172,3 +172,14 @@ impl Simulation {
         }
     }
 }
+
+/// The pair virial summed over the processes (called on the steps that sum it, the same on
+/// every process).
+pub(super) fn summed(comm: &dyn Comm, v: Option<(u64, glam::DVec3)>) -> Option<(u64, glam::DVec3)> {
+    if comm.size() == 1 {
+        return v;
+    }
+    let mut w = v.map_or([0.0; 3], |v| v.1.to_array());
+    comm.sum(&mut w);
+    v.map(|(s, _)| (s, glam::DVec3::from_array(w)))
+}

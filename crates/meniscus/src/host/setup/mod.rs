@@ -37,6 +37,7 @@ pub fn execute(m: &mut Meniscus, interp: &mut Interpreter, cmd: &Command) -> Res
         "velocity" => velocity::velocity(m, interp, cmd),
         "displace_atoms" => velocity::displace(m, cmd),
         "neigh_modify" => arithmetic::neigh_modify(m, cmd),
+        "processors" => super::parallel::processors(m, cmd),
         "arithmetic" => arithmetic::arithmetic(m, cmd),
         "timestep" => {
             cmd.expect_args(1, 1)?;
