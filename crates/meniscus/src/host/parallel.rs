@@ -220,3 +220,83 @@ fn settle(w: &meniscus_mpi::mpi_transport::Mpi, mut e: ScriptError) -> Option<Sc
 /// The engine's message where another process failed ([`sph::SphError::OtherProcess`]).
 #[cfg(feature = "mpi")]
 const OTHER: &str = "another process failed";
+
+/// A formula context over this process's particles only (the per-particle variables that
+/// the engine's fixes evaluate during a run): what needs the whole system is refused there,
+/// instead of being computed over a part of it.
+pub struct LocalPart<'a>(pub super::ctx::Ctx<'a>);
+
+fn not_here(what: String) -> ScriptError {
+    ScriptError::new(format!(
+        "{what} in a per-particle variable during a run is not distributed yet: run on one process"
+    ))
+}
+
+impl lmp_script::Host for LocalPart<'_> {
+    fn execute(&mut self, interp: &mut lmp_script::Interpreter, cmd: &Command) -> Result<()> {
+        self.0.execute(interp, cmd)
+    }
+
+    fn thermo(&mut self, _: &mut lmp_script::Interpreter, keyword: &str) -> Result<f64> {
+        Err(not_here(format!("thermo keyword '{keyword}'")))
+    }
+
+    fn compute(
+        &mut self,
+        interp: &mut lmp_script::Interpreter,
+        id: &str,
+        index: &[usize],
+        style: lmp_script::Style,
+    ) -> Result<lmp_script::Value> {
+        match self.0.st.compute(id) {
+            Some(c) if c.is_peratom() => self.0.compute(interp, id, index, style),
+            Some(_) => Err(not_here(format!("global compute c_{id}"))),
+            None => self.0.compute(interp, id, index, style),
+        }
+    }
+
+    fn fix(
+        &mut self,
+        _: &mut lmp_script::Interpreter,
+        id: &str,
+        _: &[usize],
+        _: lmp_script::Style,
+    ) -> Result<lmp_script::Value> {
+        Err(not_here(format!("f_{id}")))
+    }
+
+    fn global_vector(
+        &mut self,
+        interp: &mut lmp_script::Interpreter,
+        kind: lmp_script::RefKind,
+        id: &str,
+    ) -> Result<Vec<f64>> {
+        match (kind, self.0.st.compute(id)) {
+            (lmp_script::RefKind::Compute, Some(c)) if c.is_peratom() => {
+                self.0.global_vector(interp, kind, id)
+            }
+            _ => Err(not_here(format!("the vector of '{id}'"))),
+        }
+    }
+
+    fn atom_value(&mut self, _: &mut lmp_script::Interpreter, field: &str, id: i64) -> Result<f64> {
+        Err(not_here(format!("{field}[{id}]")))
+    }
+
+    fn atom_vector(&mut self, interp: &mut lmp_script::Interpreter, field: &str) -> Result<Vec<f64>> {
+        self.0.atom_vector(interp, field)
+    }
+
+    fn group_function(
+        &mut self,
+        _: &mut lmp_script::Interpreter,
+        name: &str,
+        _: &[&str],
+    ) -> Result<f64> {
+        Err(not_here(format!("the group function {name}()")))
+    }
+
+    fn natoms_local(&mut self) -> usize {
+        self.0.natoms_local()
+    }
+}

@@ -51,10 +51,13 @@ impl sph::Hooks for StepHooks<'_> {
             data: Some(data),
             st: self.st,
         };
-        let v = self
-            .interp
-            .atom_variable(&name, &mut ctx)
-            .map_err(|e| format!("variable '{name}': {}", e.message))?;
+        let v = if super::parallel::size() > 1 {
+            let mut part = super::parallel::LocalPart(ctx);
+            self.interp.atom_variable(&name, &mut part)
+        } else {
+            self.interp.atom_variable(&name, &mut ctx)
+        }
+        .map_err(|e| format!("variable '{name}': {}", e.message))?;
         if v.len() != out.len() {
             return Err(format!(
                 "variable '{name}' gave {} values for {} particles",
