@@ -283,7 +283,11 @@ impl lmp_script::Host for LocalPart<'_> {
         Err(not_here(format!("{field}[{id}]")))
     }
 
-    fn atom_vector(&mut self, interp: &mut lmp_script::Interpreter, field: &str) -> Result<Vec<f64>> {
+    fn atom_vector(
+        &mut self,
+        interp: &mut lmp_script::Interpreter,
+        field: &str,
+    ) -> Result<Vec<f64>> {
         self.0.atom_vector(interp, field)
     }
 
