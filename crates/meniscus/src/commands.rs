@@ -70,7 +70,7 @@ pub const COMMANDS: &[Entry] = &[
     e("write_restart", Yes, "file (* is the step); crash-safe (docs/restart.md)"),
     e("read_restart", Yes, "file; with *, the file of the largest step; pair settings restored, fixes take back their state when defined again (docs/restart.md)"),
     e("newton", Accepted, "pair forces are gathered; no effect"),
-    e("processors", Accepted, "one process; threads through --threads"),
+    e("processors", Accepted, "the process grid under mpirun (feature mpi, docs/mpi.md); threads through --threads"),
     e("comm_modify", Accepted, "ghosts always carry velocities"),
     e("comm_style", Accepted, "no effect"),
     e("neighbor", Yes, "a positive skin is passed to the engine; lists are rebuilt automatically"),

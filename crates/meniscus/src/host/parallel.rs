@@ -147,6 +147,19 @@ pub fn collect(sim: &mut Simulation) {
     sim.particles = all;
 }
 
+/// Output: `f` on the whole system (gathered where `gather` and the run is spread over
+/// processes) on process 0; nothing on the others.
+pub fn on_whole(
+    sim: &mut Simulation,
+    gather: bool,
+    f: impl FnOnce(&Simulation) -> Result<()>,
+) -> Result<()> {
+    let local = if gather { swap_in_whole(sim) } else { None };
+    let r = if rank() == 0 { f(sim) } else { Ok(()) };
+    restore(sim, local);
+    r
+}
+
 /// Puts the whole system in place of this process's particles for output; `restore` puts
 /// them back. `None` on one process.
 pub fn swap_in_whole(sim: &mut Simulation) -> Option<Particles> {
@@ -303,4 +316,41 @@ impl lmp_script::Host for LocalPart<'_> {
     fn natoms_local(&mut self) -> usize {
         self.0.natoms_local()
     }
+}
+
+/// The run summary's lines on the decomposition, over several processes (collective: every
+/// process calls it): particles per process and their imbalance (largest over mean), and
+/// the ghost traffic of the run per step (`traffic0`: what the halo had sent before it).
+pub fn summary(sim: &Simulation, steps: u64, traffic0: (u64, u64)) -> Vec<String> {
+    if !sim.distributed() {
+        return Vec::new();
+    }
+    let comm = sim.comm();
+    let n = sim.particles.n_local() as f64;
+    let (bytes, messages) = sim.halo_traffic();
+    let mut v = [
+        n,
+        -n,
+        (bytes - traffic0.0) as f64,
+        (messages - traffic0.1) as f64,
+    ];
+    comm.min(&mut v[..2]);
+    let (lo, hi) = (v[0], -v[1]);
+    let mut sums = [n, v[2], v[3]];
+    comm.sum(&mut sums);
+    let np = comm.size() as f64;
+    let mean = sums[0] / np;
+    let per_step = |x: f64| x / steps.max(1) as f64 / np;
+    vec![
+        format!(
+            "Balance: {lo:.0} to {hi:.0} particles per process (mean {mean:.1}); imbalance (max/mean) {:.3}",
+            if mean > 0.0 { hi / mean } else { 1.0 }
+        ),
+        format!(
+            "Halo: {:.0} bytes in {:.1} messages per step and process (mean over {} processes)",
+            per_step(sums[1]),
+            per_step(sums[2]),
+            comm.size()
+        ),
+    ]
 }

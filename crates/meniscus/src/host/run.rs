@@ -381,17 +381,12 @@ fn chunk_loop(
         ));
         tension_warnings(sim, interp);
     }
-    // over several processes: the whole system, gathered, and output by process 0
-    let local = super::parallel::swap_in_whole(sim);
-    let r = if super::parallel::rank() == 0 {
-        thermo_line(st, sim, interp, true)
-            .and_then(|_| output(st, sim, dumps, hfixes, interp, true))
-    } else {
-        Ok(())
-    };
-    super::parallel::restore(sim, local);
-    r?;
+    super::parallel::on_whole(sim, true, |sim| {
+        thermo_line(st, sim, interp, true)?;
+        output(st, sim, dumps, hfixes, interp, true)
+    })?;
     let rebuilds0 = sim.rebuilds;
+    let traffic0 = sim.halo_traffic();
     let timings0 = sim.timings;
     let mut progress = Progress::new(st, n, natoms);
     let start = Instant::now();
@@ -422,26 +417,14 @@ fn chunk_loop(
         // the output fixes may act on any step
         let gather =
             thermo_due || !hfixes.is_empty() || dumps.iter().any(|d| dump::due(d, sim.step, false));
-        let local = if gather {
-            super::parallel::swap_in_whole(sim)
-        } else {
-            None
-        };
-        let r = if super::parallel::rank() == 0 {
-            output(st, sim, dumps, hfixes, interp, false).and_then(|_| {
-                if !thermo_due {
-                    return Ok(());
-                }
-                match &progress.bar {
-                    Some(b) => b.suspend(|| thermo_line(st, sim, interp, false)),
-                    None => thermo_line(st, sim, interp, false),
-                }
-            })
-        } else {
-            Ok(())
-        };
-        super::parallel::restore(sim, local);
-        r?;
+        super::parallel::on_whole(sim, gather, |sim| {
+            output(st, sim, dumps, hfixes, interp, false)?;
+            match &progress.bar {
+                _ if !thermo_due => Ok(()),
+                Some(b) => b.suspend(|| thermo_line(st, sim, interp, false)),
+                None => thermo_line(st, sim, interp, false),
+            }
+        })?;
         if thermo_due {
             last_thermo = sim.step;
         }
@@ -459,7 +442,11 @@ fn chunk_loop(
         rayon::current_num_threads(),
         sim.path()
     ));
+    let decomposition = super::parallel::summary(sim, n, traffic0);
     if post {
+        for l in &decomposition {
+            interp.output().message(l);
+        }
         let rate = if loop_time > 0.0 {
             (n as f64 * natoms as f64) / loop_time
         } else {
