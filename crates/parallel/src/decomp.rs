@@ -28,12 +28,12 @@ impl Grid {
         }
         let mut best: Option<(f64, [usize; 3])> = None;
         for px in 1..=np {
-            if np % px != 0 || (fixed[0] > 0 && fixed[0] != px) {
+            if !np.is_multiple_of(px) || (fixed[0] > 0 && fixed[0] != px) {
                 continue;
             }
             for py in 1..=np / px {
                 let pz = np / px / py;
-                if (np / px) % py != 0
+                if !(np / px).is_multiple_of(py)
                     || (fixed[1] > 0 && fixed[1] != py)
                     || (fixed[2] > 0 && fixed[2] != pz)
                     || (dim == 2 && pz != 1)
