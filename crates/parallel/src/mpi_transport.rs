@@ -9,9 +9,10 @@ use mpi::traits::*;
 use mpi::{Count, Threading};
 use sph::comm::Comm;
 
-/// `MPI_COMM_WORLD`. MPI is started with `MPI_THREAD_FUNNELED`: only the thread that runs
-/// the steps calls it (the passes' worker threads never do), which is what makes sharing
-/// the handle between threads sound.
+/// `MPI_COMM_WORLD`. MPI is started with `MPI_THREAD_SERIALIZED`: one thread at a time
+/// calls it, the one that runs the steps (the program runs its script on a worker of its
+/// thread pool, not on the thread that started MPI; the passes' threads never call MPI),
+/// which is what makes sharing the handle between threads sound.
 pub struct Mpi {
     world: SimpleCommunicator,
     /// A communicator of its own for the end of a failed run ([`Mpi::all_failed`]), so
@@ -21,7 +22,7 @@ pub struct Mpi {
     size: usize,
 }
 
-// SAFETY: see the type's doc: every MPI call is made from the thread that drives the run.
+// SAFETY: see the type's doc: one thread at a time, the one that drives the run, calls MPI.
 unsafe impl Send for Mpi {}
 // SAFETY: as above.
 unsafe impl Sync for Mpi {}
@@ -30,7 +31,7 @@ impl Mpi {
     /// Starts MPI (once per program); `None` when it was started already. Keep the universe
     /// until the end: dropping it finalises MPI.
     pub fn init() -> Option<(Universe, Mpi)> {
-        let (universe, _) = mpi::initialize_with_threading(Threading::Funneled)?;
+        let (universe, _) = mpi::initialize_with_threading(Threading::Serialized)?;
         let world = universe.world();
         let (rank, size) = (world.rank() as usize, world.size() as usize);
         let errors = Some(world.duplicate());
