@@ -115,7 +115,7 @@ pub const COMMANDS: &[Entry] = &[
     e("info", No, ""),
     e("partition", No, ""),
     e("rerun", No, ""),
-    e("balance", No, ""),
+    e("balance", Accepted, "shift, by particle count at each run's start, under mpirun (docs/mpi.md)"),
     e("molecule", No, ""),
     e("labelmap", No, ""),
     e("plugin", No, ""),

@@ -52,6 +52,9 @@ pub struct BrickHalo<E: Exchange> {
     ex: E,
     /// The `processors` request (0 = `*`).
     request: [usize; 3],
+    /// The axes whose cuts `balance shift` places by particle count (at the first
+    /// migration, which sees every particle).
+    balance: [bool; 3],
     grid: Option<Grid>,
     /// Every process still holds every particle (the script built them all): the first
     /// migration keeps the owned ones, sending nothing.
@@ -73,6 +76,7 @@ impl<E: Exchange + 'static> BrickHalo<E> {
         Self {
             ex,
             request,
+            balance: [false; 3],
             grid: None,
             replicated: true,
             swaps: Vec::new(),
@@ -84,14 +88,21 @@ impl<E: Exchange + 'static> BrickHalo<E> {
         }
     }
 
+    /// With the cuts along `axes` placed so that each slice holds as many particles
+    /// (`balance shift`), instead of equal slices.
+    pub fn balanced(mut self, axes: [bool; 3]) -> Self {
+        self.balance = axes;
+        self
+    }
+
     /// The transport.
     pub fn exchange(&self) -> &E {
         &self.ex
     }
 
     /// The grid, once the first rebuild chose it.
-    pub fn grid(&self) -> Option<Grid> {
-        self.grid
+    pub fn grid(&self) -> Option<&Grid> {
+        self.grid.as_ref()
     }
 
     /// What this process sent so far.
@@ -103,13 +114,15 @@ impl<E: Exchange + 'static> BrickHalo<E> {
         }
     }
 
-    fn grid_for(&mut self, domain: &Domain) -> Result<Grid> {
-        if let Some(g) = self.grid {
-            return Ok(g);
+    fn grid_for(&mut self, domain: &Domain, p: &Particles) -> Result<Grid> {
+        if let Some(g) = &self.grid {
+            return Ok(g.clone());
         }
-        let g = Grid::choose(self.ex.size(), domain.dim, domain.length(), self.request)
+        let mut g = Grid::choose(self.ex.size(), domain.dim, domain.length(), self.request)
             .map_err(SphError::Decomposition)?;
-        self.grid = Some(g);
+        // every process holds every particle still, so all place the same cuts
+        g.balance(domain, &p.x[..p.n_local()], self.balance);
+        self.grid = Some(g.clone());
         Ok(g)
     }
 
@@ -161,19 +174,18 @@ impl<E: Exchange + 'static> BrickHalo<E> {
         &mut self,
         domain: &Domain,
         p: &mut Particles,
-        grid: Grid,
+        grid: &Grid,
         a: usize,
         range: f64,
     ) -> Result<()> {
         let g = grid.n[a];
         let l = domain.length()[a];
-        if l / (g as f64) < range {
+        let w = grid.thinnest(domain, a);
+        if w < range {
             return Err(SphError::Decomposition(format!(
-                "{g} processes along {} make sub-domains {:.6e} wide, thinner than the ghost \
-                 range {:.6e} (cut-off + skin); use fewer along that axis (processors)",
+                "{g} processes along {} make sub-domains {w:.6e} wide, thinner than the ghost \
+                 range {range:.6e} (cut-off + skin); use fewer along that axis (processors)",
                 ["x", "y", "z"][a],
-                l / g as f64,
-                range
             )));
         }
         let me = grid.coords(self.ex.rank());
@@ -344,10 +356,10 @@ impl<E: Exchange + 'static> Halo for BrickHalo<E> {
         self.swaps.clear();
         self.root.clear();
         self.cum.clear();
-        let grid = self.grid_for(domain)?;
+        let grid = self.grid_for(domain, p)?;
         for a in 0..domain.dim {
             if grid.n[a] > 1 {
-                self.remote_images(domain, p, grid, a, range)?;
+                self.remote_images(domain, p, &grid, a, range)?;
             } else if domain.periodic(a) {
                 self.local_images(domain, p, a, range);
             }
@@ -402,7 +414,7 @@ impl<E: Exchange + 'static> Halo for BrickHalo<E> {
     }
 
     fn migrate(&mut self, domain: &Domain, p: &mut Particles) -> Result<()> {
-        let grid = self.grid_for(domain)?;
+        let grid = self.grid_for(domain, p)?;
         let me = self.ex.rank();
         let n = p.n_local();
         let dest: Vec<usize> = (0..n).map(|i| grid.owner(domain, p.x[i])).collect();

@@ -5,10 +5,13 @@ use glam::DVec3;
 use sph::Domain;
 
 /// Processes along x, y, z. The rank of the brick at `(i, j, k)` is `i + nx (j + ny k)`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
     /// Bricks along each axis (1 along z in 2-D).
     pub n: [usize; 3],
+    /// Per axis, the inner cuts as fractions of the box length (`n - 1` increasing values),
+    /// or empty for equal slices ([`Grid::balance`]).
+    pub cuts: [Vec<f64>; 3],
 }
 
 impl Grid {
@@ -52,7 +55,10 @@ impl Grid {
             }
         }
         match best {
-            Some((_, n)) => Ok(Grid { n }),
+            Some((_, n)) => Ok(Grid {
+                n,
+                cuts: Default::default(),
+            }),
             None => Err(format!(
                 "processors {} {} {}: no grid of {np} processes has these counts",
                 show(fixed[0]),
@@ -60,6 +66,45 @@ impl Grid {
                 show(fixed[2])
             )),
         }
+    }
+
+    /// Moves the cuts along the axes `axes` so that each slice holds the same number of
+    /// the points `x` (LAMMPS's `balance shift`, static): the cut between slices k − 1 and k
+    /// sits between the points of rank ⌊kN/n⌋ − 1 and ⌊kN/n⌋ in that axis's order.
+    pub fn balance(&mut self, domain: &Domain, x: &[DVec3], axes: [bool; 3]) {
+        for a in 0..3 {
+            let n = self.n[a];
+            if !axes[a] || n < 2 || x.is_empty() {
+                continue;
+            }
+            let (lo, l) = (domain.lo[a], domain.hi[a] - domain.lo[a]);
+            let mut c: Vec<f64> = x.iter().map(|p| (p[a] - lo) / l).collect();
+            c.sort_by(f64::total_cmp);
+            self.cuts[a] = (1..n)
+                .map(|k| {
+                    let m = (k * c.len() / n).clamp(1, c.len() - 1);
+                    0.5 * (c[m - 1] + c[m])
+                })
+                .collect();
+        }
+    }
+
+    /// Fraction of the box length below cut `k` (1..n) along `a`.
+    fn cut(&self, a: usize, k: usize) -> f64 {
+        match self.cuts[a].get(k - 1) {
+            Some(&f) => f,
+            None => k as f64 / self.n[a] as f64,
+        }
+    }
+
+    /// The width of the thinnest brick along `a`.
+    pub fn thinnest(&self, domain: &Domain, a: usize) -> f64 {
+        (0..self.n[a])
+            .map(|c| {
+                let (lo, hi) = self.faces(domain, a, c);
+                hi - lo
+            })
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// Number of bricks.
@@ -93,7 +138,11 @@ impl Grid {
         if n == 1 {
             return 0;
         }
-        let f = (x - domain.lo[a]) / (domain.hi[a] - domain.lo[a]) * n as f64;
+        let f = (x - domain.lo[a]) / (domain.hi[a] - domain.lo[a]);
+        if !self.cuts[a].is_empty() {
+            return self.cuts[a].partition_point(|&c| c <= f);
+        }
+        let f = f * n as f64;
         if f.is_nan() || f < 0.0 {
             0
         } else {
@@ -108,12 +157,12 @@ impl Grid {
 
     /// Lower and upper faces along `a` of the bricks at coordinate `c`.
     pub fn faces(&self, domain: &Domain, a: usize, c: usize) -> (f64, f64) {
-        let (lo, l, n) = (domain.lo[a], domain.hi[a] - domain.lo[a], self.n[a] as f64);
-        let lo_c = if c == 0 { lo } else { lo + l * c as f64 / n };
+        let (lo, l) = (domain.lo[a], domain.hi[a] - domain.lo[a]);
+        let lo_c = if c == 0 { lo } else { lo + l * self.cut(a, c) };
         let hi_c = if c + 1 == self.n[a] {
             domain.hi[a]
         } else {
-            lo + l * (c + 1) as f64 / n
+            lo + l * self.cut(a, c + 1)
         };
         (lo_c, hi_c)
     }
@@ -149,7 +198,10 @@ mod tests {
 
     #[test]
     fn ranks_and_owners() {
-        let g = Grid { n: [2, 3, 1] };
+        let g = Grid {
+            n: [2, 3, 1],
+            cuts: Default::default(),
+        };
         for r in 0..6 {
             assert_eq!(g.rank(g.coords(r)), r);
         }
@@ -162,5 +214,26 @@ mod tests {
         assert_eq!(g.owner(&d, DVec3::new(1.5, 2.5, 0.0)), g.rank([1, 2, 0]));
         assert_eq!(g.owner(&d, DVec3::new(2.0, 3.0, 0.0)), g.rank([1, 2, 0]));
         assert_eq!(g.faces(&d, 1, 1), (1.0, 2.0));
+    }
+
+    #[test]
+    fn balanced_cuts_hold_equal_counts() {
+        let d = Domain::new(
+            2,
+            DVec3::ZERO,
+            DVec3::new(1.0, 1.0, 1.0),
+            [sph::Boundary::Periodic; 3],
+        );
+        // 90 points in the left tenth, 10 spread over the rest
+        let mut x: Vec<DVec3> = (0..90)
+            .map(|i| DVec3::new(0.001 * i as f64, 0.5, 0.0))
+            .collect();
+        x.extend((0..10).map(|i| DVec3::new(0.15 + 0.08 * i as f64, 0.5, 0.0)));
+        let mut g = Grid::choose(2, 2, DVec3::new(1.0, 0.1, 1.0), [2, 1, 1]).unwrap();
+        g.balance(&d, &x, [true, false, false]);
+        let left = x.iter().filter(|p| g.owner(&d, **p) == 0).count();
+        assert_eq!(left, 50);
+        let (lo, hi) = g.faces(&d, 0, 1);
+        assert!(lo > 0.04 && lo < 0.05 && hi == 1.0, "{lo} {hi}");
     }
 }

@@ -171,6 +171,8 @@ pub struct State {
     pub neigh: sph::Schedule,
     /// `processors`: the processes asked for along x, y, z (0 = `*`).
     pub processors: [usize; 3],
+    /// `balance ... shift DIMS`: the axes whose cuts follow the particle count.
+    pub balance: [bool; 3],
 }
 
 impl State {
@@ -212,6 +214,7 @@ impl State {
                 check: true,
             },
             processors: [0; 3],
+            balance: [false; 3],
         }
     }
 
@@ -304,6 +307,7 @@ impl Meniscus {
             "thermo" | "thermo_style" | "thermo_modify" => thermo::execute(self, cmd),
             "dump" | "dump_modify" | "undump" => dump::execute(self, cmd),
             "run" => run::execute(self, interp, cmd),
+            "balance" => parallel::balance(self, cmd),
             "read_data" | "write_data" => data::execute(self, cmd),
             "restart" | "write_restart" | "read_restart" if parallel::size() > 1 => {
                 Err(ScriptError::at(cmd.loc(), format!("{}: restart files are not written or read over several processes yet (run on one)", cmd.name())))

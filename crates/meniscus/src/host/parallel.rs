@@ -45,6 +45,46 @@ pub fn processors(m: &mut super::Meniscus, cmd: &Command) -> Result<()> {
     Ok(())
 }
 
+/// `balance THRESH shift DIMS NITER STOPTHRESH`: from the next run on, the cuts along DIMS
+/// are placed so that each slice of processes holds as many particles (exactly, at the
+/// start of each run, instead of LAMMPS's iterations; the other arguments are checked only).
+/// On one process there is nothing to balance.
+pub fn balance(m: &mut super::Meniscus, cmd: &Command) -> Result<()> {
+    let w: Vec<&str> = cmd.words.iter().map(|w| w.text.as_str()).collect();
+    if w.len() < 3 {
+        return Err(cmd.error_at(0, "balance: expected THRESH shift DIMS NITER STOPTHRESH"));
+    }
+    if !w[1].parse::<f64>().is_ok_and(|t| t >= 1.0) {
+        let msg = format!("balance: threshold '{}' must be a number >= 1", w[1]);
+        return Err(cmd.error_at(1, msg));
+    }
+    if w[2] != "shift" {
+        let msg = format!("balance: style '{}' is not supported (shift is)", w[2]);
+        return Err(cmd.error_at(2, msg));
+    }
+    if w.len() != 6 {
+        return Err(cmd.error_at(0, "balance: shift needs DIMS NITER STOPTHRESH"));
+    }
+    let mut axes = [false; 3];
+    for ch in w[3].chars() {
+        match "xyz".find(ch) {
+            Some(a) if !axes[a] => axes[a] = true,
+            _ => {
+                let msg = format!("balance: '{}' is not a set of x, y, z", w[3]);
+                return Err(cmd.error_at(3, msg));
+            }
+        }
+    }
+    for (k, what) in [(4, "NITER"), (5, "STOPTHRESH")] {
+        if !w[k].parse::<f64>().is_ok_and(|v| v > 0.0) {
+            let msg = format!("balance: {what} '{}' must be a positive number", w[k]);
+            return Err(cmd.error_at(k, msg));
+        }
+    }
+    m.st.balance = axes;
+    Ok(())
+}
+
 #[cfg(feature = "mpi")]
 mod world {
     use meniscus_mpi::mpi_transport::Mpi;
@@ -93,19 +133,18 @@ pub fn size() -> usize {
 }
 
 /// Hands the particles out over the processes for a run (nothing on one process).
-pub fn distribute(sim: &mut Simulation, request: [usize; 3], cmd: &Command) -> Result<()> {
+pub fn distribute(sim: &mut Simulation, st: &super::State, cmd: &Command) -> Result<()> {
+    let request = st.processors;
     if size() == 1 || sim.distributed() {
         return Ok(());
     }
     #[cfg(feature = "mpi")]
     if let Some(w) = world::WORLD.get() {
-        let g = meniscus_mpi::Grid::choose(size(), sim.domain.dim, sim.domain.length(), request)
+        // a grid that cannot be is reported at the command, before anything moves
+        meniscus_mpi::Grid::choose(size(), sim.domain.dim, sim.domain.length(), request)
             .map_err(|e| ScriptError::at(cmd.loc(), format!("run: {e}")))?;
-        let _ = g;
-        sim.set_halo(Box::new(meniscus_mpi::BrickHalo::new(
-            w.duplicate(),
-            request,
-        )));
+        let halo = meniscus_mpi::BrickHalo::new(w.duplicate(), request).balanced(st.balance);
+        sim.set_halo(Box::new(halo));
     }
     #[cfg(not(feature = "mpi"))]
     let _ = (request, cmd);

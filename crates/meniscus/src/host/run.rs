@@ -327,7 +327,7 @@ fn run_chunk(
     sim.neighbor.skin = st.skin;
     sim.neighbor.schedule = st.reference.then_some(st.neigh);
     sim.reference_ghosts = st.reference;
-    let mut r = super::parallel::distribute(sim, st.processors, cmd);
+    let mut r = super::parallel::distribute(sim, st, cmd);
     if r.is_ok() {
         r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
     }
