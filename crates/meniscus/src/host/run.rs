@@ -51,10 +51,13 @@ impl sph::Hooks for StepHooks<'_> {
             data: Some(data),
             st: self.st,
         };
-        let v = self
-            .interp
-            .atom_variable(&name, &mut ctx)
-            .map_err(|e| format!("variable '{name}': {}", e.message))?;
+        let v = if super::parallel::size() > 1 {
+            let mut part = super::parallel::LocalPart(ctx);
+            self.interp.atom_variable(&name, &mut part)
+        } else {
+            self.interp.atom_variable(&name, &mut ctx)
+        }
+        .map_err(|e| format!("variable '{name}': {}", e.message))?;
         if v.len() != out.len() {
             return Err(format!(
                 "variable '{name}' gave {} values for {} particles",
@@ -324,7 +327,14 @@ fn run_chunk(
     sim.neighbor.skin = st.skin;
     sim.neighbor.schedule = st.reference.then_some(st.neigh);
     sim.reference_ghosts = st.reference;
-    let r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
+    let mut r = super::parallel::distribute(sim, st, cmd);
+    if r.is_ok() {
+        r = chunk_loop(sim, st, interp, cmd, n, pre, post, &mut dumps, &mut hfixes);
+    }
+    if r.is_ok() {
+        // the whole system on every process again, for the commands after the run
+        super::parallel::collect(sim);
+    }
     // fixes and dumps defined meanwhile (none can be) stay; ours go back
     dumps.append(&mut st.dumps);
     hfixes.append(&mut st.hfixes);
@@ -371,9 +381,12 @@ fn chunk_loop(
         ));
         tension_warnings(sim, interp);
     }
-    thermo_line(st, sim, interp, true)?;
-    output(st, sim, dumps, hfixes, interp, true)?;
+    super::parallel::on_whole(sim, true, |sim| {
+        thermo_line(st, sim, interp, true)?;
+        output(st, sim, dumps, hfixes, interp, true)
+    })?;
     let rebuilds0 = sim.rebuilds;
+    let traffic0 = sim.halo_traffic();
     let timings0 = sim.timings;
     let mut progress = Progress::new(st, n, natoms);
     let start = Instant::now();
@@ -400,13 +413,19 @@ fn chunk_loop(
             }
         }
         let t_out = Instant::now();
-        output(st, sim, dumps, hfixes, interp, false)?;
-        if (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n {
-            if let Some(b) = &progress.bar {
-                b.suspend(|| thermo_line(st, sim, interp, false))?;
-            } else {
-                thermo_line(st, sim, interp, false)?;
+        let thermo_due = (every > 0 && sim.step.is_multiple_of(every)) || k + 1 == n;
+        // the output fixes may act on any step
+        let gather =
+            thermo_due || !hfixes.is_empty() || dumps.iter().any(|d| dump::due(d, sim.step, false));
+        super::parallel::on_whole(sim, gather, |sim| {
+            output(st, sim, dumps, hfixes, interp, false)?;
+            match &progress.bar {
+                _ if !thermo_due => Ok(()),
+                Some(b) => b.suspend(|| thermo_line(st, sim, interp, false)),
+                None => thermo_line(st, sim, interp, false),
             }
+        })?;
+        if thermo_due {
             last_thermo = sim.step;
         }
         out_time += t_out.elapsed().as_secs_f64();
@@ -415,14 +434,19 @@ fn chunk_loop(
     let _ = last_thermo;
     progress.finish();
     let loop_time = start.elapsed().as_secs_f64();
-    let natoms = sim.particles.n_local();
+    let natoms = super::parallel::count(sim);
     interp.output().message(&format!(
-        "Loop time of {} on 1 procs ({} threads) for {n} steps with {natoms} atoms ({} passes)",
+        "Loop time of {} on {} procs ({} threads) for {n} steps with {natoms} atoms ({} passes)",
         meniscus_io::fmt_g(loop_time),
+        super::parallel::size(),
         rayon::current_num_threads(),
         sim.path()
     ));
+    let decomposition = super::parallel::summary(sim, n, traffic0);
     if post {
+        for l in &decomposition {
+            interp.output().message(l);
+        }
         let rate = if loop_time > 0.0 {
             (n as f64 * natoms as f64) / loop_time
         } else {
@@ -535,7 +559,9 @@ fn fail(
     e: SphError,
 ) -> ScriptError {
     let mut msg = format!("run: {e}");
-    if matches!(e, SphError::BlowUp { .. }) {
+    if sim.distributed() && matches!(e, SphError::BlowUp { .. }) {
+        msg.push_str("\nthe last good state is not written over several processes");
+    } else if matches!(e, SphError::BlowUp { .. }) {
         let dir = interp
             .output()
             .log_path()

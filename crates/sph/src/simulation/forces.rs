@@ -1,10 +1,10 @@
 //! The pair passes of a step: the fused passes when the force field allows them
 //! ([`crate::passes::fused`]), else the general ones ([`crate::passes::general`]).
 
+use super::parallel::summed;
 use super::{Simulation, ZeroRates};
-use crate::halo::Halo;
 use crate::particles::Field;
-use crate::passes::{fused, general, surface_stress, transport};
+use crate::passes::{fused, general, ghost_stress, surface_stress, transport};
 use glam::DVec3;
 use std::time::Instant;
 
@@ -77,9 +77,12 @@ impl Simulation {
                     &self.nlist,
                     &mut self.fscratch,
                     &mut self.wall,
-                    self.halo.sources(),
+                    self.halo.local_sources().unwrap_or(&[]),
                     colour_due && per_interface,
                 );
+                if marked && self.halo.local_sources().is_none() {
+                    ghost_stress::fused(&*self.halo, &mut self.fscratch);
+                }
                 if colour_due && per_interface {
                     self.halo.forward(&mut self.particles, Field::Colour);
                 }
@@ -98,7 +101,7 @@ impl Simulation {
             surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
             if self.virial_due {
                 let w = fused::virial(table, nt1, &self.particles, &self.nlist, &self.fscratch);
-                self.virial = Some((self.step, w));
+                self.virial = summed(self.halo.comm(), Some((self.step, w)));
             }
             let t3 = Instant::now();
             self.timings.density += (t1 - t0).as_secs_f64();
@@ -140,8 +143,11 @@ impl Simulation {
             &self.nlist,
             &mut self.scratch.stress,
             &mut self.wall,
-            self.halo.sources(),
+            self.halo.local_sources().unwrap_or(&[]),
         );
+        if ff.has_surface() && self.halo.local_sources().is_none() {
+            ghost_stress::forward(&*self.halo, n, &mut self.scratch.stress);
+        }
         let t3 = Instant::now();
         let virial = general::force_pass(
             ff,
@@ -151,10 +157,14 @@ impl Simulation {
             self.virial_due,
         );
         self.virial = virial.map(|w| (self.step, w));
+        if self.virial_due {
+            self.virial = summed(self.halo.comm(), self.virial);
+        }
         surface_stress::wall_force(ff, &mut self.particles, &self.nlist, &self.wall);
         if crate::fixes::transport::uses_general_passes(&self.fixes) {
             let t = &mut self.transport;
-            let sources = self.halo.sources();
+            // refused over several processes (check_distributable)
+            let sources = self.halo.local_sources().unwrap_or(&[]);
             transport::update(ff, &self.fixes, &self.particles, &self.nlist, sources, t);
             transport::add_stress(ff, &mut self.particles, &self.nlist, t, self.dt);
         }
