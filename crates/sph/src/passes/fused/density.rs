@@ -1,7 +1,7 @@
 //! Pass A of the fused path: the density sums and the compact `(j, F)` rows, and the whole
 //! rows of the few particles that need them.
 
-use super::kernel_block::{kernel_block_dispatch, Block, BLOCK};
+use super::kernel_block::{kernel_block_dispatch, Block, KernelBlock, BLOCK};
 use super::schedule::{layout, run_bands, Shared};
 use super::{FusedPair, FusedScratch};
 use crate::neighbors::NeighborList;
@@ -98,85 +98,26 @@ pub fn density_and_pairs(
         for i in lo..mid {
             let ti = kind[i] as usize;
             let tab = &small[ti * nt1..(ti + 1) * nt1];
-            let [xi, yi, zi, _] = xk[i];
             let len = half[i] as usize;
             let r0 = offsets[i] as usize - row_base;
             let f0 = hoff[i] as usize - f_base;
-            let (jrow, frow) = (&mut rows[r0..r0 + len], &mut frows[f0..f0 + len]);
-            // rows of one block partition in place; longer ones through `rej`
-            let single = len <= BLOCK;
-            if !single {
-                rej.resize(len, 0);
-            }
-            let (mut front, mut rejected) = (0, 0);
-            let mut wsum = 66.0 * tab[ti][1];
-            let uniform = uniform[ti].then_some(tab[ti]);
-            let h2_all = uniform.map_or(0.0, |u| u[3]);
-            // The forward candidates in blocks of BLOCK: gather (positions, type-pair
-            // numbers), then the kernel over the block with no gathers and no branches,
-            // so that it runs in SIMD lanes, then the density sums (i's in a register,
-            // j's in its window, both in candidate order) and the partition by the
-            // accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0, and pairs that
-            // do not interact have inv_h = 1e300 and h² = 0. The partition writes only
-            // slots already gathered, so it works in place.
-            let mut start = 0;
-            while start < len {
-                let m = (len - start).min(BLOCK);
-                if uniform.is_some() {
-                    // one cutoff and normalisation for every pair: only r² per candidate
-                    for q in 0..m {
-                        let j = jrow[start + q];
-                        let [xj, yj, zj, _] = xk[j as usize];
-                        let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                        blk.j[q] = j;
-                        blk.r2[q] = dx * dx + dy * dy + dz * dz;
-                    }
-                } else {
-                    for q in 0..m {
-                        let j = jrow[start + q];
-                        let [xj, yj, zj, kj] = xk[j as usize];
-                        let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                        // the type travels as the bits of the fourth number
-                        let kj = kj.to_bits() as usize;
-                        let [ih, wnorm, fnorm, h2] = tab[kj];
-                        blk.j[q] = j;
-                        blk.r2[q] = dx * dx + dy * dy + dz * dz;
-                        blk.ih[q] = ih;
-                        blk.w[q] = wnorm;
-                        blk.f[q] = fnorm;
-                        blk.h2[q] = h2;
-                    }
-                }
-                let mp = blk.pad(m);
-                wide(&mut blk, mp, uniform);
-                for q in 0..m {
-                    let (j, w) = (blk.j[q], blk.w[q]);
-                    wsum += w;
-                    // branch-free partition: j goes to the front of the row and to the
-                    // rejected list, and the accept bit says which of the two advances
-                    let h2 = if uniform.is_some() { h2_all } else { blk.h2[q] };
-                    let accept = blk.r2[q] < h2;
-                    jrow[front] = j;
-                    frow[front] = blk.f[q];
-                    if single {
-                        // the whole row is in the block: rejected candidates fill the row
-                        // from its end (slots between the two ends are rewritten later)
-                        jrow[len - 1 - rejected] = j;
-                    } else {
-                        rej[rejected] = j;
-                    }
-                    if (j as usize) < n {
-                        // W_ji = W_ij; the band's window holds j (see `layout`)
-                        acc[j as usize - lo] += w;
-                    }
-                    front += accept as usize;
-                    rejected += (!accept) as usize;
-                }
-                start += m;
-            }
-            if !single {
-                jrow[front..].copy_from_slice(&rej[..rejected]);
-            }
+            let row = Row {
+                xi: xk[i],
+                jrow: &mut rows[r0..r0 + len],
+                frow: &mut frows[f0..f0 + len],
+            };
+            let ctx = RowCtx {
+                xk,
+                tab,
+                n,
+                lo,
+                wide,
+            };
+            let wsum = 66.0 * tab[ti][1];
+            let (front, wsum) = match uniform[ti] {
+                true => forward_row::<true>(&ctx, row, tab[ti], wsum, rej, acc, &mut blk),
+                false => forward_row::<false>(&ctx, row, tab[ti], wsum, rej, acc, &mut blk),
+            };
             cnt[i - lo] = front as u32;
             acc[i - lo] += wsum;
         }
@@ -195,6 +136,137 @@ pub fn density_and_pairs(
             }
         }
     });
+}
+
+/// What one row of pass A reads besides its own slots.
+struct RowCtx<'a> {
+    xk: &'a [[f64; 4]],
+    /// The row's type against every type: `[1/h, W norm, F norm, h²]`.
+    tab: &'a [[f64; 4]],
+    n: usize,
+    /// First particle of the band's window `acc`.
+    lo: usize,
+    wide: KernelBlock,
+}
+
+/// The forward part of one row of pass A: its candidates and their F slots.
+struct Row<'a> {
+    xi: [f64; 4],
+    jrow: &'a mut [u32],
+    frow: &'a mut [f64],
+}
+
+/// Pass A over the forward candidates of one row, in blocks of BLOCK: gather (positions,
+/// and unless `UNIFORM` the type-pair numbers), then the kernel over the block with no
+/// gathers and no branches, so that it runs in SIMD lanes, then the density sums (i's in
+/// `wsum`, j's in its window `acc`, both in candidate order) and the partition by the
+/// accept bit. Beyond h (s ≥ 3) the quintic gives w = g = 0, and pairs that do not interact
+/// have inv_h = 1e300 and h² = 0. `UNIFORM`: the row's type has the numbers `own` with
+/// every type, so only r² is gathered. Returns the pairs within h (now at the front of the
+/// row) and i's sum.
+#[inline(always)]
+fn forward_row<const UNIFORM: bool>(
+    c: &RowCtx,
+    row: Row,
+    own: [f64; 4],
+    mut wsum: f64,
+    rej: &mut Vec<u32>,
+    acc: &mut [f64],
+    blk: &mut Block,
+) -> (usize, f64) {
+    let Row { xi, jrow, frow } = row;
+    let [xi, yi, zi, _] = xi;
+    let len = jrow.len();
+    let (n, lo) = (c.n, c.lo);
+    let uniform = UNIFORM.then_some(own);
+    // rows of one block partition in place; longer ones through `rej`
+    let single = len <= BLOCK;
+    if !single {
+        rej.resize(len, 0);
+    }
+    let (mut front, mut rejected) = (0, 0);
+    let mut start = 0;
+    while start < len {
+        let m = (len - start).min(BLOCK);
+        let src = &jrow[start..start + m];
+        if UNIFORM {
+            let (bj, br) = (&mut blk.j[..m], &mut blk.r2[..m]);
+            for q in 0..m {
+                let j = src[q];
+                let [xj, yj, zj, _] = c.xk[j as usize];
+                let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                bj[q] = j;
+                br[q] = dx * dx + dy * dy + dz * dz;
+            }
+        } else {
+            for q in 0..m {
+                let j = src[q];
+                let [xj, yj, zj, kj] = c.xk[j as usize];
+                let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+                // the type travels as the bits of the fourth number
+                let [ih, wnorm, fnorm, h2] = c.tab[kj.to_bits() as usize];
+                blk.j[q] = j;
+                blk.r2[q] = dx * dx + dy * dy + dz * dz;
+                blk.ih[q] = ih;
+                blk.w[q] = wnorm;
+                blk.f[q] = fnorm;
+                blk.h2[q] = h2;
+            }
+        }
+        let mp = blk.pad(m);
+        (c.wide)(blk, mp, uniform);
+        let (bj, bw, bf, br, bh) = (
+            &blk.j[..m],
+            &blk.w[..m],
+            &blk.f[..m],
+            &blk.r2[..m],
+            &blk.h2[..m],
+        );
+        if single {
+            // the whole row is in the block (m = len, start = 0): the accepted candidates
+            // fill the row from its front, the rejected ones from its end (slots between
+            // the two ends are rewritten later); branch-free, j goes to both and the accept
+            // bit says which of the two advances
+            for q in 0..m {
+                let (j, w) = (bj[q], bw[q]);
+                wsum += w;
+                let accept = br[q] < if UNIFORM { own[3] } else { bh[q] };
+                // SAFETY: front + rejected = q < m = len, so front < len and
+                // len − 1 − rejected ≥ len − 1 − q ≥ 0
+                unsafe {
+                    *jrow.get_unchecked_mut(front) = j;
+                    *frow.get_unchecked_mut(front) = bf[q];
+                    *jrow.get_unchecked_mut(len - 1 - rejected) = j;
+                }
+                if (j as usize) < n {
+                    // W_ji = W_ij; the band's window holds j (see `layout`)
+                    acc[j as usize - lo] += w;
+                }
+                front += accept as usize;
+                rejected += (!accept) as usize;
+            }
+        } else {
+            // the partition writes only slots already gathered, so it works in place
+            for q in 0..m {
+                let (j, w) = (bj[q], bw[q]);
+                wsum += w;
+                let accept = br[q] < if UNIFORM { own[3] } else { bh[q] };
+                jrow[front] = j;
+                frow[front] = bf[q];
+                rej[rejected] = j;
+                if (j as usize) < n {
+                    acc[j as usize - lo] += w;
+                }
+                front += accept as usize;
+                rejected += (!accept) as usize;
+            }
+        }
+        start += m;
+    }
+    if !single {
+        jrow[front..].copy_from_slice(&rej[..rejected]);
+    }
+    (front, wsum)
 }
 
 /// The pairs within h of one owned particle with their F, after pass A, for the few
