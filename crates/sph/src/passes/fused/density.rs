@@ -1,7 +1,9 @@
 //! Pass A of the fused path: the density sums and the compact `(j, F)` rows, and the whole
 //! rows of the few particles that need them.
 
-use super::kernel_block::{kernel_block_dispatch, Block, KernelBlock, BLOCK};
+use super::kernel_block::{
+    kernel_block_dispatch, uniform_block_dispatch, Block, KernelBlock, UniformBlock, BLOCK,
+};
 use super::schedule::{layout, run_bands, Shared};
 use super::{FusedPair, FusedScratch};
 use crate::neighbors::NeighborList;
@@ -62,6 +64,7 @@ pub fn density_and_pairs(
     row_bufs.resize_with(nb, Default::default);
     let offsets = &nl.offsets;
     let wide = kernel_block_dispatch();
+    let uniform_block = uniform_block_dispatch();
     let (xk, small, uniform, half, hoff, bands) =
         (&*xk, &*small, &*uniform, &*half, &*hoff, &*bands);
     let (rows_s, f_s, cnt_s) = (
@@ -112,6 +115,7 @@ pub fn density_and_pairs(
                 n,
                 lo,
                 wide,
+                uniform_block,
             };
             let wsum = 66.0 * tab[ti][1];
             let (front, wsum) = match uniform[ti] {
@@ -147,6 +151,7 @@ struct RowCtx<'a> {
     /// First particle of the band's window `acc`.
     lo: usize,
     wide: KernelBlock,
+    uniform_block: UniformBlock,
 }
 
 /// The forward part of one row of pass A: its candidates and their F slots.
@@ -178,7 +183,6 @@ fn forward_row<const UNIFORM: bool>(
     let [xi, yi, zi, _] = xi;
     let len = jrow.len();
     let (n, lo) = (c.n, c.lo);
-    let uniform = UNIFORM.then_some(own);
     // rows of one block partition in place; longer ones through `rej`
     let single = len <= BLOCK;
     if !single {
@@ -190,14 +194,7 @@ fn forward_row<const UNIFORM: bool>(
         let m = (len - start).min(BLOCK);
         let src = &jrow[start..start + m];
         if UNIFORM {
-            let (bj, br) = (&mut blk.j[..m], &mut blk.r2[..m]);
-            for q in 0..m {
-                let j = src[q];
-                let [xj, yj, zj, _] = c.xk[j as usize];
-                let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
-                bj[q] = j;
-                br[q] = dx * dx + dy * dy + dz * dz;
-            }
+            (c.uniform_block)(c.xk, [xi, yi, zi, 0.0], src, blk, own);
         } else {
             for q in 0..m {
                 let j = src[q];
@@ -213,8 +210,10 @@ fn forward_row<const UNIFORM: bool>(
                 blk.h2[q] = h2;
             }
         }
-        let mp = blk.pad(m);
-        (c.wide)(blk, mp, uniform);
+        if !UNIFORM {
+            let mp = blk.pad(m);
+            (c.wide)(blk, mp, None);
+        }
         let (bj, bw, bf, br, bh) = (
             &blk.j[..m],
             &blk.w[..m],

@@ -96,6 +96,73 @@ pub(super) fn kernel_block_dispatch() -> KernelBlock {
     kernel_block
 }
 
+/// Gathers one block of a uniform row (`uniform = [1/h, w norm, F norm, h²]` for every
+/// pair): `j` and r² of each candidate `src[q]` from the packed positions `xk` (x, y, z, type
+/// bits) against `xi`, then the kernel over the block. r² is `(dx² + dy²) + dz²` in every
+/// version, so every version gives the same bits.
+#[inline(always)]
+fn uniform_block(xk: &[[f64; 4]], xi: [f64; 4], src: &[u32], b: &mut Block, uniform: [f64; 4]) {
+    let m = src.len().min(BLOCK);
+    let [xi, yi, zi, _] = xi;
+    let (bj, br) = (&mut b.j[..m], &mut b.r2[..m]);
+    for q in 0..m {
+        let j = src[q];
+        let [xj, yj, zj, _] = xk[j as usize];
+        let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
+        bj[q] = j;
+        br[q] = dx * dx + dy * dy + dz * dz;
+    }
+    let mp = b.pad(m);
+    kernel_block(b, mp, Some(uniform));
+}
+
+/// [`uniform_block`] with AVX2: each candidate's difference and squares in one 4-lane
+/// vector (the type lane zeroed first: its bits are a subnormal number), summed in the
+/// scalar order; the kernel inlined in 4 lanes.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn uniform_block_avx2(
+    xk: &[[f64; 4]],
+    xi: [f64; 4],
+    src: &[u32],
+    b: &mut Block,
+    uniform: [f64; 4],
+) {
+    use std::arch::x86_64::*;
+    let m = src.len().min(BLOCK);
+    let (bj, br) = (&mut b.j[..m], &mut b.r2[..m]);
+    let zero = _mm256_setzero_pd();
+    // SAFETY: each load reads the four numbers of one `[f64; 4]`
+    let xi4 = _mm256_blend_pd::<0b1000>(unsafe { _mm256_loadu_pd(xi.as_ptr()) }, zero);
+    for q in 0..m {
+        let j = src[q];
+        let xj = &xk[j as usize];
+        let xj4 = _mm256_blend_pd::<0b1000>(unsafe { _mm256_loadu_pd(xj.as_ptr()) }, zero);
+        let d = _mm256_sub_pd(xi4, xj4);
+        let sq = _mm256_mul_pd(d, d);
+        let xy = _mm256_castpd256_pd128(sq);
+        let z = _mm256_extractf128_pd::<1>(sq);
+        let r2 = _mm_add_sd(_mm_add_sd(xy, _mm_unpackhi_pd(xy, xy)), z);
+        bj[q] = j;
+        br[q] = _mm_cvtsd_f64(r2);
+    }
+    let mp = b.pad(m);
+    kernel_block(b, mp, Some(uniform));
+}
+
+/// [`uniform_block`]'s signature.
+pub(super) type UniformBlock = fn(&[[f64; 4]], [f64; 4], &[u32], &mut Block, [f64; 4]);
+
+/// The widest [`uniform_block`] this CPU runs.
+pub(super) fn uniform_block_dispatch() -> UniformBlock {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return |xk, xi, src, b, u| unsafe { uniform_block_avx2(xk, xi, src, b, u) };
+    }
+    uniform_block
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -129,6 +196,44 @@ mod tests {
                         assert_eq!(a.w[q].to_bits(), b.w[q].to_bits(), "w[{q}], m = {m}");
                         assert_eq!(a.f[q].to_bits(), b.f[q].to_bits(), "f[{q}], m = {m}");
                     }
+                }
+            }
+        }
+    }
+
+    /// The AVX2 gather of uniform rows gives the bits of the portable one: the same j, r², w
+    /// and F for candidates at every distance up to beyond the support, coincident ones
+    /// included, with the type bits in the fourth number.
+    #[test]
+    fn simd_uniform_block_matches_portable_bit_for_bit() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            let h = 0.03_f64;
+            let xk: Vec<[f64; 4]> = (0..100)
+                .map(|k| {
+                    let t = k as f64;
+                    let kind = f64::from_bits(1 + k % 3);
+                    [
+                        0.4 + h * (0.37 * t).sin(),
+                        0.1 + h * (0.91 * t).cos(),
+                        1e-3 * t,
+                        kind,
+                    ]
+                })
+                .collect();
+            let xi = [0.4, 0.1, 0.02, f64::from_bits(2)];
+            let u = [1.0 / h, 3.0, -5.0, h * h];
+            for m in [1, 7, 33, BLOCK] {
+                let src: Vec<u32> = (0..m as u32).map(|q| (q * 37) % 100).collect();
+                let (mut a, mut b) = (Block::default(), Block::default());
+                uniform_block(&xk, xi, &src, &mut a, u);
+                // SAFETY: AVX2 checked above.
+                unsafe { uniform_block_avx2(&xk, xi, &src, &mut b, u) };
+                for q in 0..m {
+                    assert_eq!(a.j[q], b.j[q]);
+                    assert_eq!(a.r2[q].to_bits(), b.r2[q].to_bits(), "r2[{q}], m = {m}");
+                    assert_eq!(a.w[q].to_bits(), b.w[q].to_bits(), "w[{q}], m = {m}");
+                    assert_eq!(a.f[q].to_bits(), b.f[q].to_bits(), "f[{q}], m = {m}");
                 }
             }
         }
