@@ -447,6 +447,14 @@ fn chunk_loop(
             sim.neighbor_list().mean_neighbors(),
             sim.rebuilds - rebuilds0
         ));
+        if let Some(peak) = peak_resident_bytes() {
+            // the whole process: the cost of a particle, for the linear growth with N
+            out.message(&format!(
+                "Memory: {:.0} bytes per particle ({:.1} MB peak resident)",
+                peak as f64 / natoms.max(1) as f64,
+                peak as f64 / 1e6
+            ));
+        }
         out.message("");
         out.message("Section  |  time (s)  | %total");
         out.message("---------+------------+-------");
@@ -463,6 +471,15 @@ fn chunk_loop(
         compression_warnings(sim, interp);
     }
     Ok(())
+}
+
+/// The process's peak resident memory (`VmHWM` in /proc/self/status), where the system
+/// reports it.
+fn peak_resident_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
 }
 
 /// Surface stress over background pressure above which the run warns: the interface layer
