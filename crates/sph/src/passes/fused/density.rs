@@ -250,9 +250,12 @@ fn forward_row<const UNIFORM: bool>(
                 let (j, w) = (bj[q], bw[q]);
                 wsum += w;
                 let accept = br[q] < if UNIFORM { own[3] } else { bh[q] };
-                jrow[front] = j;
-                frow[front] = bf[q];
-                rej[rejected] = j;
+                // SAFETY: front + rejected = start + q < len = rej.len()
+                unsafe {
+                    *jrow.get_unchecked_mut(front) = j;
+                    *frow.get_unchecked_mut(front) = bf[q];
+                    *rej.get_unchecked_mut(rejected) = j;
+                }
                 if (j as usize) < n {
                     acc[j as usize - lo] += w;
                 }
@@ -290,11 +293,23 @@ impl RowPairs {
         self.pairs
             .extend((0..cnt).map(|k| (nl.neighbors[start + k] as usize, s.f[f0 + k])));
         let [xi, yi, zi, ki] = s.xk[i];
-        let tab = &s.small[ki.to_bits() as usize * nt1..][..nt1];
-        let wide = kernel_block_dispatch();
+        let ti = ki.to_bits() as usize;
+        let tab = &s.small[ti * nt1..][..nt1];
+        let (wide, gather) = (kernel_block_dispatch(), uniform_block_dispatch());
         let blk = &mut *self.blk;
         for cand in nl.neighbors[start + len..nl.offsets[i + 1] as usize].chunks(BLOCK) {
             let m = cand.len();
+            if s.uniform[ti] {
+                // the same numbers for every pair: pass A's gather and kernel of uniform rows
+                let own = tab[ti];
+                gather(&s.xk, s.xk[i], cand, blk, own);
+                for (q, &j) in cand.iter().enumerate() {
+                    if blk.r2[q] < own[3] {
+                        self.pairs.push((j as usize, blk.f[q]));
+                    }
+                }
+                continue;
+            }
             for (q, &j) in cand.iter().enumerate() {
                 let [xj, yj, zj, kj] = s.xk[j as usize];
                 let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
