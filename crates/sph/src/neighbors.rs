@@ -9,6 +9,10 @@ use crate::particles::Particles;
 use glam::DVec3;
 use rayon::prelude::*;
 
+mod fill;
+
+use fill::{fill_run_dispatch, Run, FILL_LANES};
+
 /// A uniform grid of cells of edge ≥ the list range, with particles counting-sorted by cell.
 #[derive(Clone, Debug, Default)]
 pub struct CellGrid {
@@ -364,25 +368,24 @@ impl NeighborList {
         // the candidates within range go to a buffer without a branch (the index advances by
         // the test's bit), in cell order, which is deterministic whatever the thread count
         let rows = row_blocks(&self.offsets, CHUNK, &mut self.neighbors);
+        let fill = fill_run_dispatch();
         rows.into_par_iter().for_each(|(s, out)| {
             let mut buf: Vec<u32> = Vec::new();
             let mut k = 0;
             for (i, &xi) in x.iter().enumerate().take((s + CHUNK).min(n)).skip(s) {
                 let (runs, m) = grid.runs(xi, dim, range);
                 let len: usize = runs[..m].iter().map(|&(a, b)| b - a).sum();
-                buf.resize(len.max(buf.len()), 0);
+                // the vector fill stores whole groups of FILL_LANES past the last kept one
+                buf.resize((len + FILL_LANES).max(buf.len()), 0);
                 let mut w = 0;
                 for &(a, b) in &runs[..m] {
-                    let run = items[a..b]
-                        .iter()
-                        .zip(&sx[a..b])
-                        .zip(&sy[a..b])
-                        .zip(&sz[a..b]);
-                    for (((&j, &xj), &yj), &zj) in run {
-                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
-                        buf[w] = j;
-                        w += usize::from((dx * dx + dy * dy + dz * dz < r2) & (j as usize != i));
-                    }
+                    let run = Run {
+                        items: &items[a..b],
+                        x: &sx[a..b],
+                        y: &sy[a..b],
+                        z: &sz[a..b],
+                    };
+                    w = fill(&run, xi, r2, i as u32, &mut buf[..], w);
                 }
                 out[k..k + w].copy_from_slice(&buf[..w]);
                 k += w;
