@@ -11,7 +11,7 @@ use rayon::prelude::*;
 
 mod fill;
 
-use fill::{fill_run_dispatch, Run, FILL_LANES};
+use fill::{count_run_dispatch, fill_run_dispatch, Run, FILL_LANES};
 
 /// A uniform grid of cells of edge ≥ the list range, with particles counting-sorted by cell.
 #[derive(Clone, Debug, Default)]
@@ -341,6 +341,7 @@ impl NeighborList {
                 (*a, *b, *c) = (q.x, q.y, q.z);
             });
         let (sx, sy, sz) = (&ox[..], &oy[..ox.len()], &oz[..ox.len()]);
+        let count = count_run_dispatch();
         self.offsets[1..]
             .par_iter_mut()
             .enumerate()
@@ -349,10 +350,7 @@ impl NeighborList {
                 let (runs, m) = grid.runs(xi, dim, range);
                 let mut k = 0u32;
                 for &(a, b) in &runs[..m] {
-                    for ((&xj, &yj), &zj) in sx[a..b].iter().zip(&sy[a..b]).zip(&sz[a..b]) {
-                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
-                        k += u32::from(dx * dx + dy * dy + dz * dz < r2);
-                    }
+                    k += count(&sx[a..b], &sy[a..b], &sz[a..b], xi, r2);
                 }
                 // i itself, at distance 0 in its own cell, is no neighbour
                 *o = k.saturating_sub(1);

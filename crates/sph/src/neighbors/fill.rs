@@ -111,6 +111,40 @@ pub(super) fn fill_run_dispatch() -> FillRun {
     fill_run
 }
 
+/// The number of points of a run (coordinates `x`, `y`, `z`) within `r² < r2` of `xi`, the
+/// test of [`fill_run`] (a loop that the compiler vectorises).
+#[inline(always)]
+fn count_run(x: &[f64], y: &[f64], z: &[f64], xi: DVec3, r2: f64) -> u32 {
+    let m = x.len();
+    let (y, z) = (&y[..m], &z[..m]);
+    let mut k = 0u32;
+    for q in 0..m {
+        let (dx, dy, dz) = (x[q] - xi.x, y[q] - xi.y, z[q] - xi.z);
+        k += u32::from(dx * dx + dy * dy + dz * dz < r2);
+    }
+    k
+}
+
+/// [`count_run`] compiled for AVX2 (four lanes instead of SSE2's two).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn count_run_avx2(x: &[f64], y: &[f64], z: &[f64], xi: DVec3, r2: f64) -> u32 {
+    count_run(x, y, z, xi, r2)
+}
+
+/// [`count_run`]'s signature.
+type CountRun = fn(&[f64], &[f64], &[f64], DVec3, f64) -> u32;
+
+/// The widest [`count_run`] this CPU runs.
+pub(super) fn count_run_dispatch() -> CountRun {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return |x, y, z, xi, r2| unsafe { count_run_avx2(x, y, z, xi, r2) };
+    }
+    count_run
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,6 +188,13 @@ mod tests {
                 let wb = unsafe { fill_run_avx2(&run, xi, r2, me, &mut b, 2) };
                 assert_eq!(wa, wb, "m = {m}");
                 assert_eq!(a[..wa], b[..wb], "m = {m}");
+                // the count agrees with the fill (which leaves out `me`, within range here
+                // only if its own point is)
+                let c = count_run(&x, &y, &z, xi, r2);
+                // SAFETY: AVX2 checked above.
+                assert_eq!(c, unsafe { count_run_avx2(&x, &y, &z, xi, r2) }, "m = {m}");
+                let all = fill_run(&run, xi, r2, u32::MAX, &mut a, 0);
+                assert_eq!(c as usize, all, "m = {m}");
             }
         }
     }
