@@ -181,7 +181,7 @@ pub fn forces(
         if has_heat {
             force_band::<true>(table, nt1, inp, &band, fw, dew);
         } else {
-            force_band::<false>(table, nt1, inp, &band, fw, dew);
+            force_band_fast(table, nt1, inp, &band, fw, dew);
         }
     });
 }
@@ -196,6 +196,40 @@ struct BandRows<'a> {
     count: &'a [u32],
     rows: &'a [u32],
     frows: &'a [f64],
+}
+
+/// [`force_band`] without conduction, compiled for AVX2 where the CPU has it: the same
+/// operations (none fused), in the three-operand instruction forms that need fewer register
+/// copies.
+#[inline(always)]
+fn force_band_fast(
+    table: &[FusedPair],
+    nt1: usize,
+    c: &ForceInputs,
+    band: &BandRows,
+    fw: &mut [DVec3],
+    dew: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return unsafe { force_band_avx2(table, nt1, c, band, fw, dew) };
+    }
+    force_band::<false>(table, nt1, c, band, fw, dew)
+}
+
+/// [`force_band`] without conduction, compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn force_band_avx2(
+    table: &[FusedPair],
+    nt1: usize,
+    c: &ForceInputs,
+    band: &BandRows,
+    fw: &mut [DVec3],
+    dew: &mut [f64],
+) {
+    force_band::<false>(table, nt1, c, band, fw, dew)
 }
 
 /// Pass C over one band, writing the window `fw`, `dew` that starts at particle `lo`.
