@@ -116,9 +116,9 @@ fn uniform_block(xk: &[[f64; 4]], xi: [f64; 4], src: &[u32], b: &mut Block, unif
     kernel_block(b, mp, Some(uniform));
 }
 
-/// [`uniform_block`] with AVX2: each candidate's difference and squares in one 4-lane
-/// vector (the type lane zeroed first: its bits are a subnormal number), summed in the
-/// scalar order; the kernel inlined in 4 lanes.
+/// [`uniform_block`] with AVX2: four candidates' differences, squares and sums in 4-lane
+/// vectors, the last few each in one vector (the type lane zeroed first: its bits are a
+/// subnormal number), summed in the scalar order; the kernel inlined in 4 lanes.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn uniform_block_avx2(
@@ -134,7 +134,45 @@ fn uniform_block_avx2(
     let zero = _mm256_setzero_pd();
     // SAFETY: each load reads the four numbers of one `[f64; 4]`
     let xi4 = _mm256_blend_pd::<0b1000>(unsafe { _mm256_loadu_pd(xi.as_ptr()) }, zero);
-    for q in 0..m {
+    // Four candidates at a time: their records transposed into x, y and z vectors, so
+    // that the differences, squares and sums of four candidates take one instruction each.
+    let (xiv, yiv, ziv) = (
+        _mm256_set1_pd(xi[0]),
+        _mm256_set1_pd(xi[1]),
+        _mm256_set1_pd(xi[2]),
+    );
+    let whole = m - m % 4;
+    let quads = src[..whole]
+        .chunks_exact(4)
+        .zip(bj[..whole].chunks_exact_mut(4))
+        .zip(br[..whole].chunks_exact_mut(4));
+    for ((js, oj), or) in quads {
+        let (p0, p1, p2, p3) = (
+            &xk[js[0] as usize],
+            &xk[js[1] as usize],
+            &xk[js[2] as usize],
+            &xk[js[3] as usize],
+        );
+        // SAFETY: each load reads the four numbers of one `[f64; 4]`, the store four f64
+        let d2 = unsafe {
+            let (r0, r1) = (_mm256_loadu_pd(p0.as_ptr()), _mm256_loadu_pd(p1.as_ptr()));
+            let (r2, r3) = (_mm256_loadu_pd(p2.as_ptr()), _mm256_loadu_pd(p3.as_ptr()));
+            // (x0 x1 z0 z1), (y0 y1 t0 t1), and the same for candidates 2 and 3
+            let (a01, b01) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
+            let (a23, b23) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
+            let dx = _mm256_sub_pd(xiv, _mm256_permute2f128_pd::<0x20>(a01, a23));
+            let dy = _mm256_sub_pd(yiv, _mm256_permute2f128_pd::<0x20>(b01, b23));
+            let dz = _mm256_sub_pd(ziv, _mm256_permute2f128_pd::<0x31>(a01, a23));
+            _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                _mm256_mul_pd(dz, dz),
+            )
+        };
+        oj.copy_from_slice(js);
+        // SAFETY: `or` holds four f64
+        unsafe { _mm256_storeu_pd(or.as_mut_ptr(), d2) };
+    }
+    for q in whole..m {
         let j = src[q];
         let xj = &xk[j as usize];
         let xj4 = _mm256_blend_pd::<0b1000>(unsafe { _mm256_loadu_pd(xj.as_ptr()) }, zero);
