@@ -196,8 +196,7 @@ fn forward_row<const UNIFORM: bool>(
         if UNIFORM {
             (c.uniform_block)(c.xk, [xi, yi, zi, 0.0], src, blk, own);
         } else {
-            for q in 0..m {
-                let j = src[q];
+            for (q, &j) in src.iter().enumerate() {
                 let [xj, yj, zj, kj] = c.xk[j as usize];
                 let (dx, dy, dz) = (xi - xj, yi - yj, zi - zj);
                 // the type travels as the bits of the fourth number
