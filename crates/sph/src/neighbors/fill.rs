@@ -33,6 +33,7 @@ fn fill_run(run: &Run, xi: DVec3, r2: f64, i: u32, buf: &mut [u32], mut w: usize
 
 /// For each 4-bit mask, the lanes whose bit is set, in order, then zeros: the shuffle that
 /// packs the kept indices of a group to its front.
+#[cfg(target_arch = "x86_64")]
 const PACK: [[u32; 4]; 16] = {
     let mut t = [[0u32; 4]; 16];
     let mut mask = 0;
