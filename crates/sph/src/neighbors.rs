@@ -9,6 +9,10 @@ use crate::particles::Particles;
 use glam::DVec3;
 use rayon::prelude::*;
 
+mod fill;
+
+use fill::{count_run_dispatch, fill_run_dispatch, Run, FILL_LANES};
+
 /// A uniform grid of cells of edge ≥ the list range, with particles counting-sorted by cell.
 #[derive(Clone, Debug, Default)]
 pub struct CellGrid {
@@ -337,6 +341,7 @@ impl NeighborList {
                 (*a, *b, *c) = (q.x, q.y, q.z);
             });
         let (sx, sy, sz) = (&ox[..], &oy[..ox.len()], &oz[..ox.len()]);
+        let count = count_run_dispatch();
         self.offsets[1..]
             .par_iter_mut()
             .enumerate()
@@ -345,10 +350,7 @@ impl NeighborList {
                 let (runs, m) = grid.runs(xi, dim, range);
                 let mut k = 0u32;
                 for &(a, b) in &runs[..m] {
-                    for ((&xj, &yj), &zj) in sx[a..b].iter().zip(&sy[a..b]).zip(&sz[a..b]) {
-                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
-                        k += u32::from(dx * dx + dy * dy + dz * dz < r2);
-                    }
+                    k += count(&sx[a..b], &sy[a..b], &sz[a..b], xi, r2);
                 }
                 // i itself, at distance 0 in its own cell, is no neighbour
                 *o = k.saturating_sub(1);
@@ -364,25 +366,24 @@ impl NeighborList {
         // the candidates within range go to a buffer without a branch (the index advances by
         // the test's bit), in cell order, which is deterministic whatever the thread count
         let rows = row_blocks(&self.offsets, CHUNK, &mut self.neighbors);
+        let fill = fill_run_dispatch();
         rows.into_par_iter().for_each(|(s, out)| {
             let mut buf: Vec<u32> = Vec::new();
             let mut k = 0;
             for (i, &xi) in x.iter().enumerate().take((s + CHUNK).min(n)).skip(s) {
                 let (runs, m) = grid.runs(xi, dim, range);
                 let len: usize = runs[..m].iter().map(|&(a, b)| b - a).sum();
-                buf.resize(len.max(buf.len()), 0);
+                // the vector fill stores whole groups of FILL_LANES past the last kept one
+                buf.resize((len + FILL_LANES).max(buf.len()), 0);
                 let mut w = 0;
                 for &(a, b) in &runs[..m] {
-                    let run = items[a..b]
-                        .iter()
-                        .zip(&sx[a..b])
-                        .zip(&sy[a..b])
-                        .zip(&sz[a..b]);
-                    for (((&j, &xj), &yj), &zj) in run {
-                        let (dx, dy, dz) = (xj - xi.x, yj - xi.y, zj - xi.z);
-                        buf[w] = j;
-                        w += usize::from((dx * dx + dy * dy + dz * dz < r2) & (j as usize != i));
-                    }
+                    let run = Run {
+                        items: &items[a..b],
+                        x: &sx[a..b],
+                        y: &sy[a..b],
+                        z: &sz[a..b],
+                    };
+                    w = fill(&run, xi, r2, i as u32, &mut buf[..], w);
                 }
                 out[k..k + w].copy_from_slice(&buf[..w]);
                 k += w;
