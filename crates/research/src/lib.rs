@@ -10,6 +10,7 @@ pub mod cylinder;
 pub mod scriven;
 mod sizing;
 mod square_to_sphere;
+mod ratio;
 mod stack;
 pub mod stefan;
 mod wetting;
@@ -18,6 +19,7 @@ pub use sizing::{
     cap_of_half_ball, cap_of_half_disc_area, cap_of_hemisphere_volume, interface_sound_speed,
     laplace_sound_speed, stable_background_pressure,
 };
+pub use ratio::{run_static, RatioCase, Sample, StaticResult};
 pub use square_to_sphere::square_to_sphere;
 pub use stack::{multiphase_stack, multiphase_stack_with, Phase};
 pub use wetting::{contact_angle, wetting, WallModel, WettingCase};
