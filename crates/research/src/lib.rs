@@ -6,6 +6,7 @@
 //! that follow from their physics. The validation tests, the scan examples and the
 //! benchmarks of this crate build on them; the engine itself does not.
 
+pub mod bubble;
 pub mod cylinder;
 pub mod scriven;
 mod sizing;
