@@ -7,7 +7,8 @@
 //! reads DIR/dump*.dat (columns id type x y vx vy mass c_rho) and the time step from
 //! DIR/log.lammps ("-> dt = "), prints the table, then the benchmark's three numbers: the
 //! smallest circularity and its time, the largest v_c and its time (each refined by a parabola
-//! through the neighbouring samples), and y_c at the last frame.
+//! through the neighbouring samples), and y_c at the end; the last two from DIR/centroid.dat
+//! (the script's samples every 0.01, mass-weighted) where it exists.
 use research::bubble::{clusters, outline, Frame};
 use std::path::Path;
 
@@ -122,8 +123,22 @@ fn main() {
     let argmin = (0..circ.len()).min_by(|&a, &b| circ[a].total_cmp(&circ[b])).expect("frames");
     let argmax = (0..vel.len()).max_by(|&a, &b| vel[a].total_cmp(&vel[b])).expect("frames");
     let (tc, cmin) = refine(&ts, &circ, argmin);
-    let (tv, vmax) = refine(&ts, &vel, argmax);
-    let t_end = *ts.last().unwrap();
+    let (mut tv, mut vmax) = refine(&ts, &vel, argmax);
+    let mut t_end = *ts.last().unwrap();
+    // the script's centroid.dat samples y_c and v_c every 0.01: finer than the dumps
+    if let Ok(text) = std::fs::read_to_string(dir.join("centroid.dat")) {
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+            .map(|l| l.split_whitespace().map(|w| w.parse().expect("a number")).collect())
+            .collect();
+        let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
+        let v: Vec<f64> = rows.iter().map(|r| r[2]).collect();
+        let k = (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])).expect("samples");
+        (tv, vmax) = refine(&t, &v, k);
+        let last = rows.last().expect("samples");
+        (t_end, yc_last) = (last[0], last[1]);
+    }
     let err = |a: f64, b: f64| 100.0 * (a - b) / b;
     println!("# minimum circularity {cmin:.4} at t = {tc:.3} (Hysing 2009: 0.9013 at 1.9000; {:+.2} %)", err(cmin, 0.9013));
     println!("# largest rise velocity {vmax:.4} at t = {tv:.3} (Hysing 2009: 0.2417 at 0.9213; {:+.2} %)", err(vmax, 0.2417));

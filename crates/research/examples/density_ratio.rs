@@ -6,7 +6,7 @@
 //! `nx=48 ratio=10 bubble=0 t=2 c=10 cexp=0.5 etaexp=1 eta=0.05 rest=1 hf=3 form=corr|ref`;
 //! `ratio=10,100,1000` and `bubble=0,1` run each combination. Δp is the mean pressure inside
 //! r < R − 2h minus outside r > R + 2h over the second half of the run, against σ/R with R from
-//! the inner phase's particle volumes; u_max the largest speed of either phase; strays the most
+//! the inner phase's particle volumes; u_max the largest speed of each phase; strays the most
 //! inner particles found beyond R + 2h (0: one piece, no mixing).
 use research::{run_static, RatioCase};
 
@@ -37,7 +37,7 @@ fn main() {
             let r = run_static(&case, t, kv.num("samples", 40.0) as u64);
             let ph = case.phases();
             println!(
-                "{} ratio {ratio} nx {} c {:.1}/{:.1} rest {} t {t} steps {} dt {:.3e}: R {:.5} dp {:.5} σ/R {:.5} err {:+.2}% u_max {:.3} strays {} finite {} ({:.0} s)",
+                "{} ratio {ratio} nx {} c {:.1}/{:.1} rest {} t {t} steps {} dt {:.3e}: R {:.5} dp {:.5} σ/R {:.5} err {:+.2}% u_max heavy {:.3} light {:.3} strays {} finite {} ({:.0} s)",
                 if case.bubble { "bubble" } else { "droplet" },
                 case.nx,
                 ph[0].c0,
@@ -49,7 +49,8 @@ fn main() {
                 r.dp,
                 case.sigma / r.radius,
                 100.0 * r.err,
-                r.u_max,
+                r.u_heavy,
+                r.u_light,
                 r.strays,
                 r.finite,
                 clock.elapsed().as_secs_f64()

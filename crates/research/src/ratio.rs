@@ -226,8 +226,10 @@ pub struct StaticResult {
     pub radius: f64,
     /// (Δp − σ/R)/(σ/R) with R the mean volume radius.
     pub err: f64,
-    /// Largest speed of either phase over the whole run.
-    pub u_max: f64,
+    /// Largest speed of the heavy phase over the whole run.
+    pub u_heavy: f64,
+    /// Largest speed of the light phase over the whole run.
+    pub u_light: f64,
     /// Most stray inner particles in any sample.
     pub strays: usize,
     /// Steps run.
@@ -242,7 +244,7 @@ pub fn run_static(case: &RatioCase, t_end: f64, samples: u64) -> StaticResult {
     let n = (t_end / sim.dt).round() as u64;
     let per = (n / samples).max(1);
     let (mut dp, mut rad, mut k) = (0.0, 0.0, 0.0);
-    let (mut u_max, mut strays, mut finite) = (0.0f64, 0, true);
+    let (mut u_in, mut u_out, mut strays, mut finite) = (0.0f64, 0.0f64, 0, true);
     let mut done = 0;
     while done < n {
         let m = per.min(n - done);
@@ -259,7 +261,8 @@ pub fn run_static(case: &RatioCase, t_end: f64, samples: u64) -> StaticResult {
         if !finite {
             break;
         }
-        u_max = u_max.max(s.u_in).max(s.u_out);
+        u_in = u_in.max(s.u_in);
+        u_out = u_out.max(s.u_out);
         strays = strays.max(s.strays);
         if 2 * done > n {
             dp += s.dp;
@@ -269,11 +272,17 @@ pub fn run_static(case: &RatioCase, t_end: f64, samples: u64) -> StaticResult {
     }
     let (dp, radius) = (dp / k, rad / k);
     let exact = case.sigma / radius;
+    let (u_heavy, u_light) = if case.bubble {
+        (u_out, u_in)
+    } else {
+        (u_in, u_out)
+    };
     StaticResult {
         dp,
         radius,
         err: (dp - exact) / exact,
-        u_max,
+        u_heavy,
+        u_light,
         strays,
         steps: n,
         finite,

@@ -13,5 +13,6 @@ mod lammps_logs;
 mod lammps_parity;
 mod phase_change;
 mod restart;
+mod rising_bubble;
 mod runs;
 mod tools;
