@@ -8,7 +8,7 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 nx=${nx:-40}
-rest=${rest:-0.003}
+rest=${rest:-0.001}
 t_end=${t_end:-3.0}
 dname=${dname:-data-nx${nx}}
 . "$here/../meniscus.sh"
