@@ -26,11 +26,20 @@ fn read_dump(path: &Path) -> Dump {
     let (mut step, mut cols, mut rows) = (0, vec![], vec![]);
     while let Some(l) = lines.next() {
         if l.starts_with("ITEM: TIMESTEP") {
-            step = lines.next().expect("a step").trim().parse().expect("a step");
+            step = lines
+                .next()
+                .expect("a step")
+                .trim()
+                .parse()
+                .expect("a step");
         } else if let Some(c) = l.strip_prefix("ITEM: ATOMS ") {
             cols = c.split_whitespace().map(String::from).collect();
             for l in lines.by_ref() {
-                rows.push(l.split_whitespace().map(|w| w.parse().expect("a number")).collect());
+                rows.push(
+                    l.split_whitespace()
+                        .map(|w| w.parse().expect("a number"))
+                        .collect(),
+                );
             }
             break;
         }
@@ -74,8 +83,20 @@ fn main() {
     println!("# t circularity y_c v_c area_outline area_particles clusters");
     for f in &files {
         let d = read_dump(f);
-        let col = |name: &str| d.cols.iter().position(|c| c == name).unwrap_or_else(|| panic!("no column {name}"));
-        let (kt, kx, ky, kv_, km, kr) = (col("type"), col("x"), col("y"), col("vy"), col("mass"), col("c_rho"));
+        let col = |name: &str| {
+            d.cols
+                .iter()
+                .position(|c| c == name)
+                .unwrap_or_else(|| panic!("no column {name}"))
+        };
+        let (kt, kx, ky, kv_, km, kr) = (
+            col("type"),
+            col("x"),
+            col("y"),
+            col("vy"),
+            col("mass"),
+            col("c_rho"),
+        );
         let x: Vec<f64> = d.rows.iter().map(|r| r[kx]).collect();
         let y: Vec<f64> = d.rows.iter().map(|r| r[ky]).collect();
         let vol: Vec<f64> = d.rows.iter().map(|r| r[km] / r[kr]).collect();
@@ -85,7 +106,9 @@ fn main() {
         let dx = if dx > 0.0 {
             1.0 / dx
         } else {
-            let k = (0..vol.len()).find(|&i| !inside[i]).expect("liquid particles");
+            let k = (0..vol.len())
+                .find(|&i| !inside[i])
+                .expect("liquid particles");
             vol[k].sqrt()
         };
         let (mut a, mut ay, mut av) = (0.0, 0.0, 0.0);
@@ -120,8 +143,12 @@ fn main() {
         vel.push(vc);
         yc_last = yc;
     }
-    let argmin = (0..circ.len()).min_by(|&a, &b| circ[a].total_cmp(&circ[b])).expect("frames");
-    let argmax = (0..vel.len()).max_by(|&a, &b| vel[a].total_cmp(&vel[b])).expect("frames");
+    let argmin = (0..circ.len())
+        .min_by(|&a, &b| circ[a].total_cmp(&circ[b]))
+        .expect("frames");
+    let argmax = (0..vel.len())
+        .max_by(|&a, &b| vel[a].total_cmp(&vel[b]))
+        .expect("frames");
     let (tc, cmin) = refine(&ts, &circ, argmin);
     let (mut tv, mut vmax) = refine(&ts, &vel, argmax);
     let mut t_end = *ts.last().unwrap();
@@ -130,17 +157,29 @@ fn main() {
         let rows: Vec<Vec<f64>> = text
             .lines()
             .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-            .map(|l| l.split_whitespace().map(|w| w.parse().expect("a number")).collect())
+            .map(|l| {
+                l.split_whitespace()
+                    .map(|w| w.parse().expect("a number"))
+                    .collect()
+            })
             .collect();
         let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
         let v: Vec<f64> = rows.iter().map(|r| r[2]).collect();
-        let k = (0..v.len()).max_by(|&a, &b| v[a].total_cmp(&v[b])).expect("samples");
+        let k = (0..v.len())
+            .max_by(|&a, &b| v[a].total_cmp(&v[b]))
+            .expect("samples");
         (tv, vmax) = refine(&t, &v, k);
         let last = rows.last().expect("samples");
         (t_end, yc_last) = (last[0], last[1]);
     }
     let err = |a: f64, b: f64| 100.0 * (a - b) / b;
-    println!("# minimum circularity {cmin:.4} at t = {tc:.3} (Hysing 2009: 0.9013 at 1.9000; {:+.2} %)", err(cmin, 0.9013));
+    println!(
+        "# minimum circularity {cmin:.4} at t = {tc:.3} (Hysing 2009: 0.9013 at 1.9000; {:+.2} %)",
+        err(cmin, 0.9013)
+    );
     println!("# largest rise velocity {vmax:.4} at t = {tv:.3} (Hysing 2009: 0.2417 at 0.9213; {:+.2} %)", err(vmax, 0.2417));
-    println!("# centroid y_c {yc_last:.4} at t = {t_end:.3} (Hysing 2009: 1.0813 at t = 3; {:+.2} %)", err(yc_last, 1.0813));
+    println!(
+        "# centroid y_c {yc_last:.4} at t = {t_end:.3} (Hysing 2009: 1.0813 at t = 3; {:+.2} %)",
+        err(yc_last, 1.0813)
+    );
 }

@@ -65,7 +65,10 @@ pub fn outline(f: &Frame, dx: f64) -> Option<Outline> {
     let nx = ((x1 + 2.0 * s - x0) / d).ceil() as usize + 1;
     let ny = ((y1 + 2.0 * s - y0) / d).ceil() as usize + 1;
     // particles binned by cells of the kernel's support
-    let (cx, cy) = ((nx as f64 * d / s) as usize + 1, (ny as f64 * d / s) as usize + 1);
+    let (cx, cy) = (
+        (nx as f64 * d / s) as usize + 1,
+        (ny as f64 * d / s) as usize + 1,
+    );
     let mut bins = vec![Vec::new(); cx * cy];
     for i in 0..f.x.len() {
         let (bx, by) = ((f.x[i] - x0) / s, (f.y[i] - y0) / s);
@@ -130,7 +133,8 @@ pub fn outline(f: &Frame, dx: f64) -> Option<Outline> {
                 // the corners on either side of the segment are of one class each (a straight
                 // cut); the corner farthest from it decides (one on the line, where the field is
                 // exactly ½, would not)
-                let side = |r: &(f64, f64, f64)| (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0);
+                let side =
+                    |r: &(f64, f64, f64)| (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0);
                 let r = cs
                     .iter()
                     .max_by(|a, b| side(a).abs().total_cmp(&side(b).abs()))

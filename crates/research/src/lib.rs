@@ -8,19 +8,19 @@
 
 pub mod bubble;
 pub mod cylinder;
+mod ratio;
 pub mod scriven;
 mod sizing;
 mod square_to_sphere;
-mod ratio;
 mod stack;
 pub mod stefan;
 mod wetting;
 
+pub use ratio::{run_static, RatioCase, Sample, StaticResult};
 pub use sizing::{
     cap_of_half_ball, cap_of_half_disc_area, cap_of_hemisphere_volume, interface_sound_speed,
     laplace_sound_speed, stable_background_pressure,
 };
-pub use ratio::{run_static, RatioCase, Sample, StaticResult};
 pub use square_to_sphere::square_to_sphere;
 pub use stack::{multiphase_stack, multiphase_stack_with, Phase};
 pub use wetting::{contact_angle, wetting, WallModel, WettingCase};

@@ -18,7 +18,11 @@ fn droplet_and_bubble_at_density_ratio_10_follow_laplace() {
         let case = RatioCase::new(40, 10.0, bubble);
         let r = run_static(&case, 2.0, 40);
         let ph = case.phases();
-        let (heavy, light) = if bubble { (ph[0], ph[1]) } else { (ph[1], ph[0]) };
+        let (heavy, light) = if bubble {
+            (ph[0], ph[1])
+        } else {
+            (ph[1], ph[0])
+        };
         eprintln!(
             "{} ratio 10, R/dx = 10: Δp {:.5} against σ/R {:.5} ({:+.2} %), u_max heavy {:.3} light {:.3}, strays {}",
             if bubble { "bubble" } else { "droplet" },

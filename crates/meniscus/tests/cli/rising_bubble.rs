@@ -20,7 +20,9 @@ fn rising_bubble_rises_in_one_piece_at_the_benchmark_speed() {
     let ex = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/rising_bubble");
     let text = std::fs::read_to_string(ex.join("bubble.lmp")).unwrap();
     let run = Run::new("rising_bubble").file("in.lmp", &text);
-    let out = run.run(&["-var", "dname", "out", "-var", "nx", "20", "-var", "t_end", "1.0"]);
+    let out = run.run(&[
+        "-var", "dname", "out", "-var", "nx", "20", "-var", "t_end", "1.0",
+    ]);
     out.ok();
     let rows: Vec<Vec<f64>> = out
         .read("out/centroid.dat")
@@ -37,19 +39,24 @@ fn rising_bubble_rises_in_one_piece_at_the_benchmark_speed() {
         if t > 0.1 {
             assert!(y > w[0][1], "y_c fell at t = {t}: {} -> {y}", w[0][1]);
         }
-        assert!(v < accel * t + 0.02, "v_c = {v} at t = {t} above the inviscid bound");
+        assert!(
+            v < accel * t + 0.02,
+            "v_c = {v} at t = {t} above the inviscid bound"
+        );
     }
     let end = rows.last().unwrap();
     // the last dump: one piece
-    let mut frames = read_dump(out.dir.join("out").join(
-        std::fs::read_dir(out.dir.join("out"))
-            .unwrap()
-            .filter_map(|e| e.ok())
-            .map(|e| e.file_name().to_string_lossy().into_owned())
-            .filter(|n| n.starts_with("dump"))
-            .max()
-            .unwrap(),
-    ))
+    let mut frames = read_dump(
+        out.dir.join("out").join(
+            std::fs::read_dir(out.dir.join("out"))
+                .unwrap()
+                .filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.starts_with("dump"))
+                .max()
+                .unwrap(),
+        ),
+    )
     .unwrap();
     let f = frames.pop().unwrap();
     let (ty, x, y) = (
