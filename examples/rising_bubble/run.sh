@@ -14,11 +14,12 @@ dname=${dname:-data-nx${nx}}
 . "$here/../meniscus.sh"
 cd "$here"
 mkdir -p "$dname"
+case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
 "$lmp" -in bubble.lmp -var nx "$nx" -var rest "$rest" -var t_end "$t_end" -var dname "$dname" -log none \
     | grep '^rising_bubble:\|^Total wall time'
 
 # the benchmark quantities per dump frame (circularity from the colour field's 1/2 contour)
-(cd "$here/../.." && cargo run --release --quiet -p research --example bubble_metrics -- dir="$here/$dname") \
+(cd "$here/../.." && cargo run --release --quiet -p research --example bubble_metrics -- dir="$out") \
     > "$dname/metrics.dat"
 grep '^#' "$dname/metrics.dat" | tail -n 3
 "$lmp" plot "$dname/metrics.dat" --x 1 --y 2 --also hysing2009_circularity.dat \
@@ -31,7 +32,6 @@ grep '^#' "$dname/metrics.dat" | tail -n 3
     --labels "SPH nx = $nx,Hysing et al. (2009): maximum" --xlabel "t" --ylabel "rise velocity v_c" \
     --title "rising bubble: rise velocity" -o "$dname/velocity.png" > /dev/null
 "$lmp" render "$dname"/dump*.dat -o "$dname/bubble.gif" > /dev/null
-case $dname in /*) out=$dname ;; *) out=$here/$dname ;; esac
 echo "outputs in $out:"
 echo "  centroid.dat (t, y_c, v_c every 0.01), metrics.dat (per frame: t, circularity, y_c, v_c, areas, clusters)"
 echo "  circularity.png, centroid.png, velocity.png (against the reference values), bubble.gif, dump*.dat (every 0.05)"
