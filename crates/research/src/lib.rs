@@ -6,9 +6,11 @@
 //! that follow from their physics. The validation tests, the scan examples and the
 //! benchmarks of this crate build on them; the engine itself does not.
 
+pub mod bubble;
 pub mod cylinder;
 pub mod lamb;
 pub mod oscillation;
+mod ratio;
 pub mod scriven;
 mod sizing;
 mod square_to_sphere;
@@ -16,6 +18,7 @@ mod stack;
 pub mod stefan;
 mod wetting;
 
+pub use ratio::{run_static, RatioCase, Sample, StaticResult};
 pub use sizing::{
     cap_of_half_ball, cap_of_half_disc_area, cap_of_hemisphere_volume, interface_sound_speed,
     laplace_sound_speed, stable_background_pressure,
