@@ -35,7 +35,18 @@ fn mode_two_period_follows_the_viscous_theory() {
         m.viscous_gamma,
         m.misfit
     );
-    assert!(err.abs() < 0.02, "period {:+.2} % off the viscous mode", 100.0 * err);
-    assert!((1.0..2.0).contains(&ratio), "damping ×{ratio:.2} of the viscous mode's");
-    assert!(m.misfit < 0.1, "a damped sine does not describe D(t): misfit {}", m.misfit);
+    assert!(
+        err.abs() < 0.02,
+        "period {:+.2} % off the viscous mode",
+        100.0 * err
+    );
+    assert!(
+        (1.0..2.0).contains(&ratio),
+        "damping ×{ratio:.2} of the viscous mode's"
+    );
+    assert!(
+        m.misfit < 0.1,
+        "a damped sine does not describe D(t): misfit {}",
+        m.misfit
+    );
 }
