@@ -25,6 +25,7 @@ pub mod pair;
 pub mod parallel;
 pub mod restart;
 pub mod run;
+mod run_warnings;
 pub mod setup;
 pub mod thermo;
 pub mod util;
