@@ -1,6 +1,6 @@
 //! What the halo needs of a transport between processes, beyond the engine's reductions.
 
-use sph::comm::Comm;
+use sph::comm::{Comm, Serial};
 
 /// Point-to-point and all-to-all exchanges of `f64` rows. Every process makes the same
 /// calls in the same order (they are collective in effect).
@@ -13,21 +13,8 @@ pub trait Exchange: Comm {
 }
 
 /// One process talking to itself: what it sends it receives. For a halo of one process
-/// (tests, and `mpirun -np 1` without MPI).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Loopback;
-
-impl Comm for Loopback {
-    fn sum(&self, _: &mut [f64]) {}
-    fn min(&self, _: &mut [f64]) {}
-    fn max(&self, _: &mut [f64]) {}
-    fn sum_u64(&self, _: &mut [u64]) {}
-    fn any(&self, b: bool) -> bool {
-        b
-    }
-}
-
-impl Exchange for Loopback {
+/// (tests, and `mpirun -np 1` without MPI); its reductions are the engine's [`Serial`] ones.
+impl Exchange for Serial {
     fn shift(&self, to: Option<usize>, data: &[f64], from: Option<usize>) -> Vec<f64> {
         match (to, from) {
             (Some(_), Some(_)) => data.to_vec(),

@@ -1,7 +1,7 @@
 //! meniscus over several processes: a brick grid of processes ([`decomp`]), each owning the
 //! particles in its brick, with ghosts from its neighbours and particles handed over at the
 //! list rebuilds ([`brick::BrickHalo`], the engine's [`sph::halo::Halo`]). The transport is
-//! MPI (feature `mpi`, [`mpi_transport`]); without it, [`exchange::Loopback`] runs the same
+//! MPI (feature `mpi`, [`mpi_transport`]); without it, [`sph::comm::Serial`] runs the same
 //! halo in one process.
 
 pub mod brick;
@@ -13,6 +13,6 @@ pub mod row;
 
 pub use brick::{BrickHalo, Traffic};
 pub use decomp::Grid;
-pub use exchange::{Exchange, Loopback};
+pub use exchange::Exchange;
 #[cfg(feature = "mpi")]
 pub use mpi;

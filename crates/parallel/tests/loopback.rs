@@ -1,12 +1,13 @@
 //! The brick halo on one process gives the engine's own periodic halo's bits: the same
 //! ghosts in the same order, so every per-particle sum runs in the same order.
 
-use meniscus_mpi::{BrickHalo, Loopback};
+use meniscus_mpi::BrickHalo;
+use sph::comm::Serial;
 use sph::{NoHooks, Simulation};
 
 fn run(mut sim: Simulation, brick: bool, steps: u64) -> Simulation {
     if brick {
-        sim.set_halo(Box::new(BrickHalo::new(Loopback, [0; 3])));
+        sim.set_halo(Box::new(BrickHalo::new(Serial, [0; 3])));
     }
     sim.run(steps, &mut NoHooks).expect("the run succeeds");
     sim

@@ -248,17 +248,28 @@ impl Oscillation {
     }
 }
 
+/// The mean of `x` over the window of `w + 1` samples centred on each sample (cut at the
+/// ends), from prefix sums.
+fn box_means(x: &[f64], w: usize) -> Vec<f64> {
+    let mut prefix = Vec::with_capacity(x.len() + 1);
+    prefix.push(0.0);
+    for &v in x {
+        prefix.push(prefix.last().unwrap() + v);
+    }
+    (0..x.len())
+        .map(|k| {
+            let lo = k.saturating_sub(w / 2);
+            let hi = (k + w / 2 + 1).min(x.len());
+            (prefix[hi] - prefix[lo]) / (hi - lo) as f64
+        })
+        .collect()
+}
+
 fn crossings_period(t: &[f64], d: &[f64], t0: f64, dt: f64) -> f64 {
     let w = ((t0 / dt).round() as usize).max(2);
-    let box_mean = |x: &[f64], k: usize, w: usize| {
-        let lo = k.saturating_sub(w / 2);
-        let hi = (k + w / 2 + 1).min(x.len());
-        x[lo..hi].iter().sum::<f64>() / (hi - lo) as f64
-    };
-    let smooth: Vec<f64> = (0..d.len()).map(|k| box_mean(d, k, w / 10)).collect();
-    let dev: Vec<f64> = (0..d.len())
-        .map(|k| smooth[k] - box_mean(&smooth, k, w))
-        .collect();
+    let smooth = box_means(d, w / 10);
+    let mean = box_means(&smooth, w);
+    let dev: Vec<f64> = smooth.iter().zip(&mean).map(|(s, m)| s - m).collect();
     let mut cross: Vec<f64> = Vec::new();
     for k in 1..d.len() {
         if t[k] < 0.5 * t0 || cross.last().is_some_and(|&c| t[k] - c < 0.25 * t0) {
@@ -278,17 +289,16 @@ fn crossings_period(t: &[f64], d: &[f64], t0: f64, dt: f64) -> f64 {
 /// The droplet's deformation Σ m (x² − y²) about its centre of mass, and its volume radius.
 fn deformation(sim: &Simulation) -> (f64, f64) {
     let p = &sim.particles;
-    let drop: Vec<usize> = (0..p.n_local()).filter(|&i| p.kind[i] == 2).collect();
-    let m: f64 = drop.iter().map(|&i| p.mass[i]).sum();
-    let xc = drop.iter().map(|&i| p.mass[i] * p.x[i]).sum::<DVec3>() / m;
-    let d: f64 = drop
-        .iter()
-        .map(|&i| {
+    let drop = || (0..p.n_local()).filter(|&i| p.kind[i] == 2);
+    let m: f64 = drop().map(|i| p.mass[i]).sum();
+    let xc = drop().map(|i| p.mass[i] * p.x[i]).sum::<DVec3>() / m;
+    let d: f64 = drop()
+        .map(|i| {
             let r = p.x[i] - xc;
             p.mass[i] * (r.x * r.x - r.y * r.y)
         })
         .sum();
-    let area: f64 = drop.iter().map(|&i| p.mass[i] / p.rho[i]).sum();
+    let area: f64 = drop().map(|i| p.mass[i] / p.rho[i]).sum();
     (d, (area / PI).sqrt())
 }
 
@@ -297,26 +307,24 @@ fn deformation(sim: &Simulation) -> (f64, f64) {
 /// Returns (ω, γ, rms residual / rms signal).
 fn fit_damped(t: &[f64], d: &[f64], omega0: f64) -> (f64, f64, f64) {
     let residual = |w: f64, g: f64| -> f64 {
-        let mut ata = [[0.0; 4]; 4];
-        let mut atb = [0.0; 4];
+        let mut ata = [[0.0; 3]; 3];
+        let mut atb = [0.0; 3];
         for (&ti, &di) in t.iter().zip(d) {
             let e = (-g * ti).exp();
-            // the fourth unknown is held at zero (the identity row below)
-            let row = [e * (w * ti).cos(), e * (w * ti).sin(), 1.0, 0.0];
-            for r in 0..4 {
+            let row = [e * (w * ti).cos(), e * (w * ti).sin(), 1.0];
+            for r in 0..3 {
                 atb[r] += row[r] * di;
-                for c in 0..4 {
+                for c in 0..3 {
                     ata[r][c] += row[r] * row[c];
                 }
             }
         }
-        ata[3][3] = 1.0;
         let x = crate::lamb::solve(ata, atb, f64::abs);
         t.iter()
             .zip(d)
             .map(|(&ti, &di)| {
                 let e = (-g * ti).exp();
-                let f = e * (x[0] * (w * ti).cos() + x[1] * (w * ti).sin()) + x[2] + x[3] * ti;
+                let f = e * (x[0] * (w * ti).cos() + x[1] * (w * ti).sin()) + x[2];
                 (f - di).powi(2)
             })
             .sum()
